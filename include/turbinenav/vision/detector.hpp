@@ -1,0 +1,93 @@
+// Recognition of one frame, steps 1-5 of DESIGN.md: edges, lines, tower,
+// blades with voting, hub centre. Buffers persist across frames.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "turbinenav/vision/blade_axis.hpp"
+#include "turbinenav/vision/blades.hpp"
+#include "turbinenav/vision/convergence.hpp"
+#include "turbinenav/vision/edges.hpp"
+#include "turbinenav/vision/hub.hpp"
+#include "turbinenav/vision/lines.hpp"
+#include "turbinenav/vision/tower.hpp"
+
+namespace turbinenav {
+
+struct DetectorParams {
+  EdgeParams edges;
+  LineParams lines;
+  TowerParams tower;
+  ConvergenceParams convergence;
+  BladeParams blades;
+  HubParams hub;
+  BladeAxisParams axes;
+  bool refine_with_axes = true;  // sub-pixel blade axes for the final hub
+  double axes_max_shift_widths = 2.0;  // larger moves than this from the line estimate are refused
+  double axes_tower_clearance_deg = 15.0;  // blades this close to pointing down are not fitted
+  int max_tower_candidates = 3;  // tried in order until one yields a hub
+  int min_blades = 2;
+  double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
+  double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
+
+  int tower_top_gap_px(int height) const {
+    return std::max(2, static_cast<int>(tower_top_gap_frac * height));
+  }
+};
+
+enum class DetectFailure { kNone, kNoLines, kNoTower, kTooFewBlades, kBladesInconsistent, kNoHub };
+const char* to_string(DetectFailure failure);
+
+struct Detection {
+  bool found = false;
+  DetectFailure failure = DetectFailure::kNoLines;
+  EdgeThresholds thresholds;
+  std::vector<Segment> lines;  // every Hough segment of the frame
+  std::vector<Tower> towers;   // candidates, best first
+  int tower_index = -1;        // the candidate the result below belongs to
+  cv::Point2f hub_guess{NAN, NAN};
+  float scale_px = NAN;        // tower width at the top used to scale the searches
+  float search_radius = NAN;
+  std::vector<Blade> blades;   // after voting
+  std::vector<Blade> rejected_blades;
+  HubIntersections intersections;
+  std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
+  cv::Point2f hub{NAN, NAN};
+
+  const Tower* tower() const { return tower_index >= 0 ? &towers[tower_index] : nullptr; }
+};
+
+class Detector {
+ public:
+  explicit Detector(const DetectorParams& params = {}) : params_(params) {}
+
+  const DetectorParams& params() const { return params_; }
+  void set_params(const DetectorParams& params) { params_ = params; }
+
+  // `grey` is CV_8UC1; `roll_deg` the camera roll (positive = right side down).
+  const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0);
+
+  const Detection& last() const { return result_; }
+  const cv::Mat& edges() const { return edges_; }
+  const EdgeDetector& edge_detector() const { return edge_detector_; }
+
+ private:
+  bool try_tower(int index, cv::Size size, double roll_deg);
+  void refine_with_axes(double roll_deg);
+
+  DetectorParams params_;
+  EdgeDetector edge_detector_;
+  LineDetector line_detector_;
+  cv::Mat edges_;
+  Detection result_;
+  std::vector<char> excluded_;
+  std::vector<int> selected_;
+  std::vector<Blade> groups_;
+  std::vector<BladeAxis> axes_;
+  std::vector<double> directions_;
+};
+
+}  // namespace turbinenav

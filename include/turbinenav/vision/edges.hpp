@@ -1,0 +1,41 @@
+// Step 1: smoothing and Canny edges with hysteresis thresholds, fixed or
+// chosen from the image's own gradient statistics.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace turbinenav {
+
+struct EdgeParams {
+  double blur_sigma = 1.0;        // Gaussian pre-smoothing (px); 0 = none
+  bool auto_thresholds = true;    // pick `high` from the gradient noise floor
+  double low = 20.0;              // hysteresis thresholds, Sobel L1 units (used when not auto)
+  double high = 50.0;
+  double auto_noise_factor = 6.0;  // auto high = factor x median gradient ...
+  double auto_min_high = 28.0;     // ... but never below this
+  double low_ratio = 0.4;          // auto low = ratio x high
+};
+
+struct EdgeThresholds {
+  double low = 0.0, high = 0.0;
+};
+
+// Owns the intermediate images so that a stream of frames allocates once.
+class EdgeDetector {
+ public:
+  // `grey` is CV_8UC1. Fills `edges` (CV_8UC1, 255 = edge).
+  EdgeThresholds detect(const cv::Mat& grey, const EdgeParams& params, cv::Mat& edges);
+
+  // Smoothed image and its Sobel derivatives (CV_16S) from the last call.
+  const cv::Mat& smoothed() const { return smoothed_; }
+  const cv::Mat& dx() const { return dx_; }
+  const cv::Mat& dy() const { return dy_; }
+
+ private:
+  cv::Mat smoothed_, dx_, dy_;
+};
+
+// Median of |dx| + |dy| over a sparse grid of the frame.
+double median_gradient(const cv::Mat& dx, const cv::Mat& dy);
+
+}  // namespace turbinenav

@@ -1,0 +1,149 @@
+#include "turbinenav/vision/blade_axis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace turbinenav {
+
+namespace {
+
+constexpr int kMaxSamples = 512;
+constexpr int kMaxStations = 64;
+
+// Bilinear grey level; NaN outside the image.
+float sample(const cv::Mat& img, double x, double y) {
+  if (x < 0.0 || y < 0.0 || x > img.cols - 1.001 || y > img.rows - 1.001) return NAN;
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  const uchar* r0 = img.ptr<uchar>(y0);
+  const uchar* r1 = img.ptr<uchar>(y0 + 1);
+  const float top = r0[x0] + (r0[x0 + 1] - r0[x0]) * fx;
+  const float bottom = r1[x0] + (r1[x0 + 1] - r1[x0]) * fx;
+  return top + (bottom - top) * fy;
+}
+
+// Sub-pixel position of an extremum at index i of v by a parabola through its neighbours.
+double vertex(const float* v, int i) {
+  const double a = v[i - 1], b = v[i], c = v[i + 1];
+  const double den = a - 2.0 * b + c;
+  if (std::abs(den) < 1e-9) return i;
+  return i + std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+}
+
+struct Station {
+  double t;       // distance from the hub along the blade
+  double centre;  // offset of the edges' midpoint across the blade
+  double chord;
+};
+
+}  // namespace
+
+bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, double scale_px,
+                    const BladeAxisParams& p, BladeAxis& axis) {
+  const double a = angle_deg * CV_PI / 180.0;
+  const cv::Point2d dir(std::sin(a), -std::cos(a));
+  const cv::Point2d normal(-dir.y, dir.x);
+  const double step = 0.5;  // px between profile samples
+  const double half = std::max(4.0, p.half_span_widths * scale_px);
+  const int samples = std::min(kMaxSamples, static_cast<int>(2.0 * half / step) + 1);
+  const int count = std::clamp(p.stations, 2, kMaxStations);
+  std::array<float, kMaxSamples> profile, slope;
+  std::array<Station, kMaxStations> found;
+  int n = 0;
+
+  for (int k = 0; k < count; ++k) {
+    const double t = scale_px * (p.first_station_widths +
+                                 (p.last_station_widths - p.first_station_widths) * k / (count - 1));
+    const cv::Point2d c = hub + dir * t;
+    bool inside = true;
+    for (int i = 0; i < samples && inside; ++i) {
+      const double o = -half + i * step;
+      profile[i] = sample(smoothed, c.x + normal.x * o, c.y + normal.y * o);
+      inside = std::isfinite(profile[i]);
+    }
+    if (!inside) continue;
+    // Derivative per pixel across the blade; the two edges have opposite signs.
+    int i_max = 1, i_min = 1;
+    for (int i = 1; i + 1 < samples; ++i) {
+      slope[i] = (profile[i + 1] - profile[i - 1]) / static_cast<float>(2.0 * step);
+      if (slope[i] > slope[i_max]) i_max = i;
+      if (slope[i] < slope[i_min]) i_min = i;
+    }
+    if (i_max < 2 || i_min < 2 || i_max > samples - 3 || i_min > samples - 3) continue;
+    if (slope[i_max] < p.min_edge_contrast || -slope[i_min] < p.min_edge_contrast) continue;
+    // The edges should be comparably strong: one blade, not a blade and a horizon.
+    const double ratio = slope[i_max] / -slope[i_min];
+    if (ratio > 4.0 || ratio < 0.25) continue;
+    const double e1 = -half + vertex(slope.data(), i_max) * step;
+    const double e2 = -half + vertex(slope.data(), i_min) * step;
+    found[n++] = {t, 0.5 * (e1 + e2), std::abs(e1 - e2)};
+  }
+  if (n < p.min_stations) return false;
+
+  // Line centre(t) = c0 + c1 t through the midpoints, refitted without outliers.
+  std::array<char, kMaxStations> use;
+  use.fill(1);
+  double c0 = 0.0, c1 = 0.0;
+  int used = 0;
+  for (int round = 0; round < 3; ++round) {
+    double st = 0, sc = 0, stt = 0, stc = 0;
+    used = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!use[i]) continue;
+      st += found[i].t, sc += found[i].centre, stt += found[i].t * found[i].t;
+      stc += found[i].t * found[i].centre;
+      ++used;
+    }
+    if (used < p.min_stations) return false;
+    const double den = used * stt - st * st;
+    if (std::abs(den) < 1e-9) return false;
+    c1 = (used * stc - st * sc) / den;
+    c0 = (sc - c1 * st) / used;
+    // Drop the worst station beyond the tolerance, one at a time.
+    int worst = -1;
+    double worst_r = p.max_residual_px;
+    for (int i = 0; i < n; ++i) {
+      if (!use[i]) continue;
+      const double r = std::abs(found[i].centre - (c0 + c1 * found[i].t));
+      if (r > worst_r) worst_r = r, worst = i;
+    }
+    if (worst < 0) break;
+    use[worst] = 0;
+  }
+  double ss = 0.0, chord = 0.0;
+  used = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!use[i]) continue;
+    const double r = found[i].centre - (c0 + c1 * found[i].t);
+    ss += r * r;
+    chord += found[i].chord;
+    ++used;
+  }
+  if (used < p.min_stations) return false;
+  axis.point = hub + normal * c0;
+  const cv::Point2d d = dir + normal * c1;
+  axis.direction = d * (1.0 / std::hypot(d.x, d.y));
+  axis.stations = used;
+  axis.rms_px = std::sqrt(ss / used);
+  axis.chord_px = chord / used;
+  return true;
+}
+
+bool intersect_axes(const std::vector<BladeAxis>& axes, cv::Point2d& point) {
+  if (axes.size() < 2) return false;
+  double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (const BladeAxis& ax : axes) {
+    const cv::Point2d n(-ax.direction.y, ax.direction.x);
+    const double c = n.x * ax.point.x + n.y * ax.point.y;
+    a11 += n.x * n.x, a12 += n.x * n.y, a22 += n.y * n.y;
+    b1 += n.x * c, b2 += n.y * c;
+  }
+  const double det = a11 * a22 - a12 * a12;
+  const double trace = a11 + a22;
+  if (!(det > 0.05 * trace * trace)) return false;
+  point = cv::Point2d((a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det);
+  return true;
+}
+
+}  // namespace turbinenav

@@ -1,0 +1,62 @@
+#include "turbinenav/vision/geometry.hpp"
+
+#include <limits>
+
+namespace turbinenav {
+
+namespace {
+constexpr double kRadToDeg = 57.29577951308232;
+}
+
+double wrap_deg(double deg) {
+  double d = std::fmod(deg, 360.0);
+  if (d < 0.0) d += 360.0;
+  return d >= 360.0 ? 0.0 : d;
+}
+
+double direction_deg(cv::Point2f from, cv::Point2f to) {
+  return wrap_deg(std::atan2(to.x - from.x, -(to.y - from.y)) * kRadToDeg);
+}
+
+double undirected_deg(const Segment& s) {
+  const double d = direction_deg(s.a, s.b);
+  return d >= 180.0 ? d - 180.0 : d;
+}
+
+double angle_between_deg(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180.0 ? 360.0 - d : d;
+}
+
+double undirected_between_deg(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 180.0);
+  return d > 90.0 ? 180.0 - d : d;
+}
+
+float x_at_y(const Segment& s, float y) {
+  const float dy = s.b.y - s.a.y;
+  if (std::abs(dy) < 1e-6f) return std::numeric_limits<float>::quiet_NaN();
+  return s.a.x + (y - s.a.y) * (s.b.x - s.a.x) / dy;
+}
+
+bool intersect_lines(const Segment& p, const Segment& q, cv::Point2f& out, double min_angle_deg) {
+  if (undirected_between_deg(undirected_deg(p), undirected_deg(q)) < min_angle_deg) return false;
+  const double x1 = p.a.x, y1 = p.a.y, x2 = p.b.x, y2 = p.b.y;
+  const double x3 = q.a.x, y3 = q.a.y, x4 = q.b.x, y4 = q.b.y;
+  const double den = (x1 - x2) * (y3 - y4) - (y1 - y2) * (x3 - x4);
+  if (std::abs(den) < 1e-9) return false;
+  const double c1 = x1 * y2 - y1 * x2;
+  const double c2 = x3 * y4 - y3 * x4;
+  out.x = static_cast<float>((c1 * (x3 - x4) - (x1 - x2) * c2) / den);
+  out.y = static_cast<float>((c1 * (y3 - y4) - (y1 - y2) * c2) / den);
+  return true;
+}
+
+double distance_to_line(const Segment& s, cv::Point2f p) {
+  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+  const double len = std::hypot(dx, dy);
+  if (len < 1e-9) return std::hypot(p.x - s.a.x, p.y - s.a.y);
+  return std::abs(dy * (p.x - s.a.x) - dx * (p.y - s.a.y)) / len;
+}
+
+}  // namespace turbinenav

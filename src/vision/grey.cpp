@@ -1,0 +1,53 @@
+#include "turbinenav/vision/grey.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace turbinenav {
+
+const char* to_string(PixelFormat format) {
+  switch (format) {
+    case PixelFormat::kGray8: return "GRAY8";
+    case PixelFormat::kI420: return "I420";
+    case PixelFormat::kNV12: return "NV12";
+    case PixelFormat::kBGR: return "BGR";
+    case PixelFormat::kRGB: return "RGB";
+    case PixelFormat::kBGRx: return "BGRx";
+    case PixelFormat::kRGBx: return "RGBx";
+    case PixelFormat::kBGRA: return "BGRA";
+    case PixelFormat::kRGBA: return "RGBA";
+  }
+  return "?";
+}
+
+int bytes_per_pixel(PixelFormat format) {
+  switch (format) {
+    case PixelFormat::kGray8:
+    case PixelFormat::kI420:
+    case PixelFormat::kNV12: return 1;
+    case PixelFormat::kBGR:
+    case PixelFormat::kRGB: return 3;
+    default: return 4;
+  }
+}
+
+cv::Mat grey_view(PixelFormat format, int width, int height, const std::uint8_t* plane0,
+                  std::size_t stride0, cv::Mat& scratch) {
+  // OpenCV's headers are non-const; the recognition only reads through them.
+  auto* data = const_cast<std::uint8_t*>(plane0);
+  const int channels = bytes_per_pixel(format);
+  const cv::Mat packed(height, width, CV_8UC(channels), data, stride0);
+  switch (format) {
+    case PixelFormat::kGray8:
+    case PixelFormat::kI420:
+    case PixelFormat::kNV12: return packed;
+    case PixelFormat::kBGR: cv::cvtColor(packed, scratch, cv::COLOR_BGR2GRAY); break;
+    case PixelFormat::kRGB: cv::cvtColor(packed, scratch, cv::COLOR_RGB2GRAY); break;
+    case PixelFormat::kBGRx:
+    case PixelFormat::kBGRA: cv::cvtColor(packed, scratch, cv::COLOR_BGRA2GRAY); break;
+    case PixelFormat::kRGBx:
+    case PixelFormat::kRGBA: cv::cvtColor(packed, scratch, cv::COLOR_RGBA2GRAY); break;
+  }
+  return scratch;
+}
+
+}  // namespace turbinenav

@@ -1,0 +1,198 @@
+#include "turbinenav/vision/tower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace turbinenav {
+
+namespace {
+
+struct Edge {
+  std::vector<int> lines;
+  int longest = -1;
+  float x_bottom = 0.f;  // where the longest segment meets the bottom row
+  float length_sum = 0.f;
+};
+
+void finish_tower(const std::vector<Segment>& lines, const std::vector<Edge>& edges, size_t first,
+                  size_t last, Tower& t) {
+  t.lines.clear();
+  t.length_sum = 0.f;
+  t.top = cv::Point2f(0.f, 1e9f);
+  for (size_t e = first; e <= last; ++e) {
+    for (int i : edges[e].lines) {
+      t.lines.push_back(i);
+      t.length_sum += lines[i].length();
+      const Segment& s = lines[i];
+      const cv::Point2f& hi = s.a.y < s.b.y ? s.a : s.b;
+      if (hi.y < t.top.y) t.top = hi;
+    }
+  }
+  t.left = lines[edges[first].longest];
+  t.right = lines[edges[last].longest];
+  t.two_edges = first != last;
+  t.width_at_top_px = t.two_edges ? t.width_at(t.top.y) : NAN;
+}
+
+}  // namespace
+
+float Tower::axis_x_at(float y) const { return 0.5f * (x_at_y(left, y) + x_at_y(right, y)); }
+
+float Tower::width_at(float y) const {
+  if (!two_edges) return NAN;
+  return x_at_y(right, y) - x_at_y(left, y);
+}
+
+namespace {
+
+// Highest edge pixel reached walking up the line of `s` from its upper end,
+// allowing gaps up to `max_gap` rows and one pixel of sideways wander.
+cv::Point2f walk_up(const cv::Mat& edges, const Segment& s, int max_gap) {
+  const cv::Point2f& hi = s.a.y < s.b.y ? s.a : s.b;
+  cv::Point2f top = hi;
+  int last_hit = static_cast<int>(std::lround(hi.y));
+  for (int y = last_hit - 1; y >= 0 && last_hit - y <= max_gap; --y) {
+    const float xf = x_at_y(s, static_cast<float>(y));
+    if (!std::isfinite(xf)) break;
+    const int x = static_cast<int>(std::lround(xf));
+    const uchar* row = edges.ptr<uchar>(y);
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int xx = x + dx;
+      if (xx >= 0 && xx < edges.cols && row[xx]) {
+        last_hit = y;
+        top = cv::Point2f(xf, static_cast<float>(y));
+        break;
+      }
+    }
+  }
+  return top;
+}
+
+}  // namespace
+
+void extend_tower_top(const cv::Mat& edges, int max_gap_px, Tower& tower) {
+  const cv::Point2f l = walk_up(edges, tower.left, max_gap_px);
+  const cv::Point2f r = tower.two_edges ? walk_up(edges, tower.right, max_gap_px) : l;
+  const cv::Point2f& up = l.y < r.y ? l : r;
+  if (up.y < tower.top.y) tower.top = up;
+  if (tower.two_edges) tower.width_at_top_px = tower.width_at(tower.top.y);
+}
+
+bool is_near_vertical(const Segment& s, double roll_deg, double tolerance_deg) {
+  // A camera rolled right-side-down sees the world's vertical turned the other way.
+  const double vertical = wrap_deg(-roll_deg);
+  const double expected = vertical >= 180.0 ? vertical - 180.0 : vertical;
+  return undirected_between_deg(undirected_deg(s), expected) <= tolerance_deg;
+}
+
+bool is_tower_segment(const Segment& s, cv::Size image, double roll_deg, const TowerParams& p) {
+  return is_near_vertical(s, roll_deg, p.angle_tolerance_deg) &&
+         s.bottom_y() >= image.height * (1.0 - p.bottom_margin_frac) - 1.0;
+}
+
+void find_towers(const std::vector<Segment>& lines, cv::Size image, double roll_deg,
+                 const TowerParams& params, std::vector<Tower>& candidates,
+                 std::vector<char>& tower_segment) {
+  candidates.clear();
+  tower_segment.assign(lines.size(), 0);
+  const float bottom = static_cast<float>(image.height - 1);
+  std::vector<int> vertical;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    if (is_near_vertical(lines[i], roll_deg, params.angle_tolerance_deg)) vertical.push_back(i);
+  if (vertical.empty()) return;
+
+  // Collinear pieces form one edge: a tower's edge breaks where its background
+  // changes (sky to ground) or where a blade passes in front of it.
+  std::sort(vertical.begin(), vertical.end(), [&](int a, int b) {
+    return lines[a].length() > lines[b].length();
+  });
+  const float merge = static_cast<float>(std::max(2.0, params.edge_merge_frac * image.width));
+  std::vector<Edge> all_edges;
+  for (int i : vertical) {
+    const Segment& s = lines[i];
+    Edge* home = nullptr;
+    for (Edge& e : all_edges) {
+      const Segment& ref = lines[e.longest];
+      if (std::abs(x_at_y(ref, bottom) - x_at_y(s, bottom)) <= merge &&
+          std::abs(x_at_y(ref, s.mid().y) - s.mid().x) <= merge) {
+        home = &e;
+        break;
+      }
+    }
+    if (!home) {
+      all_edges.emplace_back();
+      home = &all_edges.back();
+      home->longest = i;
+    }
+    home->lines.push_back(i);
+    home->length_sum += s.length();
+  }
+  // The tower runs down out of the frame, though its lowest part may vanish
+  // against the ground: the edge must reach the lower part of the frame and be
+  // long. Its pieces count from the bottom up while gaps stay small, so that a
+  // blade pointing up in line with the tower is not taken for more tower.
+  const float lowest_needed = static_cast<float>(image.height * (1.0 - params.bottom_margin_frac));
+  const float min_span = static_cast<float>(params.min_span_frac * image.height);
+  const float max_gap = static_cast<float>(std::max(2.0, params.max_gap_frac * image.height));
+  std::vector<Edge> edges;
+  std::vector<int> chain;
+  for (Edge& e : all_edges) {
+    chain = e.lines;
+    std::sort(chain.begin(), chain.end(), [&](int a, int b) { return lines[a].bottom_y() > lines[b].bottom_y(); });
+    if (lines[chain.front()].bottom_y() < lowest_needed) continue;
+    float reach = lines[chain.front()].top_y();
+    size_t kept = 1;
+    for (; kept < chain.size(); ++kept) {
+      const Segment& s = lines[chain[kept]];
+      if (s.bottom_y() < reach - max_gap) break;
+      reach = std::min(reach, s.top_y());
+    }
+    chain.resize(kept);
+    if (lines[chain.front()].bottom_y() - reach < min_span) continue;
+    e.lines = chain;
+    e.longest = chain.front();
+    e.length_sum = 0.f;
+    for (int i : chain) {
+      if (lines[i].length() > lines[e.longest].length()) e.longest = i;
+      e.length_sum += lines[i].length();
+      tower_segment[i] = 1;
+    }
+    e.x_bottom = x_at_y(lines[e.longest], bottom);
+    edges.push_back(std::move(e));
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.x_bottom < b.x_bottom; });
+
+  // Pairs of edges with no third edge between them (that would be a second tower).
+  const float max_width = static_cast<float>(params.max_width_frac * image.width);
+  struct Pair {
+    size_t first, last;
+    float width;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i + 1 < edges.size(); ++i) {
+    const size_t j = i + 1;
+    const float width = edges[j].x_bottom - edges[i].x_bottom;
+    if (width > max_width) continue;
+    const double angle = undirected_between_deg(undirected_deg(lines[edges[i].longest]),
+                                                undirected_deg(lines[edges[j].longest]));
+    if (angle > params.max_edge_angle_deg) continue;
+    pairs.push_back({i, j, width});
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.width > b.width; });
+  for (const Pair& p : pairs) {
+    candidates.emplace_back();
+    finish_tower(lines, edges, p.first, p.last, candidates.back());
+  }
+
+  std::vector<size_t> singles(edges.size());
+  std::iota(singles.begin(), singles.end(), 0);
+  std::sort(singles.begin(), singles.end(),
+            [&](size_t a, size_t b) { return edges[a].length_sum > edges[b].length_sum; });
+  for (size_t e : singles) {
+    candidates.emplace_back();
+    finish_tower(lines, edges, e, e, candidates.back());
+  }
+}
+
+}  // namespace turbinenav

@@ -1,0 +1,69 @@
+// Recognition over hundreds of varied rendered views, against the truth.
+// Prints detection rate and hub error by condition; thresholds only tighten.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "accuracy_table.hpp"
+#include "rendered.hpp"
+
+using namespace turbinenav;
+using turbinenav::test::AccuracyTable;
+using turbinenav::test::hub_error;
+using turbinenav::test::render;
+
+namespace {
+
+std::vector<std::string> conditions(const SceneSpec& s, const GroundTruth& gt) {
+  std::vector<std::string> c = {"all", std::string("sky:") + to_string(s.world.sky)};
+  c.push_back(gt.distance_tower_m < 30 ? "range:15-30m" : gt.distance_tower_m < 50 ? "range:30-50m" : "range:50-80m");
+  c.push_back(std::abs(gt.yaw_deg) < 20 ? "yaw:<20" : "yaw:20-45");
+  if (s.uav.landing_gear || s.uav.propeller_guard) c.push_back("uav-parts");
+  if (!s.world.other_turbines.empty()) c.push_back("other-turbines");
+  return c;
+}
+
+}  // namespace
+
+TEST(Accuracy, HubOnVariedViewsAt480x270) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  std::mt19937_64 rng(20261213);
+  AccuracyTable table;
+  Detector detector;
+  double detect_ms = 0.0;
+  int frames = 0;
+  while (frames < 240) {
+    const SceneSpec spec = random_view(rng, k);
+    const auto r = render(spec);
+    if (!r.truth.hub_in_view) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
+    detect_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    table.add(conditions(spec, r.truth), hub_error(d, r.truth));
+    ++frames;
+  }
+  table.print();
+  std::printf("mean detection time %.2f ms per frame (unoptimised build gives more)\n", detect_ms / frames);
+  const auto all = table.row("all");
+  EXPECT_GE(all.rate(), 0.90);
+  EXPECT_LE(all.median, 3.0);
+}
+
+TEST(Accuracy, NoHubWithoutATurbine) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  std::mt19937_64 rng(77);
+  Detector detector;
+  int hubs_empty = 0, hubs_uav = 0;
+  for (int i = 0; i < 80; ++i) {
+    const auto empty = render(random_empty_view(rng, k, false));
+    hubs_empty += detector.detect(empty.grey, empty.spec.pose.roll_deg).found;
+    const auto uav = render(random_empty_view(rng, k, true));
+    hubs_uav += detector.detect(uav.grey, uav.spec.pose.roll_deg).found;
+  }
+  std::printf("hubs reported: %d of 80 sky-and-ground frames, %d of 80 with UAV parts\n", hubs_empty,
+              hubs_uav);
+  EXPECT_EQ(hubs_empty, 0);
+  EXPECT_EQ(hubs_uav, 0);
+}

@@ -1,0 +1,37 @@
+gtest_dep = dependency('gtest', main : true)
+
+test_support = static_library('test-support', 'support/rendered.cpp', 'support/accuracy_table.cpp',
+  dependencies : [core_dep])
+support_dep = declare_dependency(link_with : test_support,
+  include_directories : include_directories('support'),
+  dependencies : [core_dep, gtest_dep])
+
+# Fast unit tests, one per stage or module.
+unit_tests = {
+  'camera' : 'unit/test_camera.cpp',
+  'scene' : 'unit/test_scene.cpp',
+  'grey' : 'unit/test_grey.cpp',
+  'geometry' : 'unit/test_geometry.cpp',
+  'edges' : 'unit/test_edges.cpp',
+  'lines' : 'unit/test_lines.cpp',
+  'tower' : 'unit/test_tower.cpp',
+  'blades' : 'unit/test_blades.cpp',
+  'hub' : 'unit/test_hub.cpp',
+  'hard-cases' : 'unit/test_hard_cases.cpp',
+}
+foreach name, source : unit_tests
+  exe = executable('test-' + name, source, dependencies : [support_dep])
+  test(name, exe, suite : 'unit', timeout : 120)
+endforeach
+
+# Over hundreds of rendered frames; prints its figures.
+accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
+test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true)
+
+if get_option('benchmarks')
+  benchmark_dep = dependency('benchmark')
+  executable('bench-core', 'bench/bench_core.cpp',
+    dependencies : [core_dep, benchmark_dep],
+    include_directories : include_directories('support'),
+    link_with : test_support)
+endif

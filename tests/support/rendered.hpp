@@ -1,0 +1,29 @@
+// A rendered frame with its ground truth, the shared fixture of the tests.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "turbinenav/scene/renderer.hpp"
+#include "turbinenav/scene/scenario.hpp"
+#include "turbinenav/scene/scene.hpp"
+#include "turbinenav/vision/detector.hpp"
+
+namespace turbinenav::test {
+
+struct Rendered {
+  SceneSpec spec;
+  cv::Mat bgr;
+  cv::Mat grey;
+  GroundTruth truth;
+};
+
+Rendered render(const SceneSpec& spec);
+
+// A clear, calm view: 480x270, the rotor centre a little above the frame's
+// centre, the given distance and relative yaw.
+SceneSpec easy_view(double distance_m = 45.0, double yaw_deg = 10.0, double phase_deg = 20.0);
+
+// Pixel distance between the detection's hub and the truth (infinity if none).
+double hub_error(const Detection& d, const GroundTruth& truth);
+
+}  // namespace turbinenav::test

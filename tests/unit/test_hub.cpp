@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "rendered.hpp"
+#include "turbinenav/vision/blade_axis.hpp"
+#include "turbinenav/vision/hub.hpp"
+
+using namespace turbinenav;
+using turbinenav::test::easy_view;
+using turbinenav::test::hub_error;
+using turbinenav::test::render;
+
+namespace {
+
+Segment ray(cv::Point2f c, double deg, float r0, float r1, float offset = 0.f) {
+  const float a = static_cast<float>(deg * CV_PI / 180.0);
+  const cv::Point2f d(std::sin(a), -std::cos(a));
+  const cv::Point2f n(-d.y, d.x);
+  return {c + d * r0 + n * offset, c + d * r1 + n * offset};
+}
+
+Tower vertical_tower(float x) {
+  Tower t;
+  t.left = {{x - 5.f, 120.f}, {x - 5.f, 269.f}};
+  t.right = {{x + 5.f, 120.f}, {x + 5.f, 269.f}};
+  t.two_edges = true;
+  t.top = {x, 120.f};
+  t.width_at_top_px = 10.f;
+  return t;
+}
+
+}  // namespace
+
+TEST(Hub, IntersectionsOfRadialBladeEdgesGiveTheCentre) {
+  const cv::Point2f centre(210.f, 100.f);
+  std::vector<Segment> lines;
+  std::vector<Blade> blades(3);
+  for (int b = 0; b < 3; ++b) {
+    blades[b].angle_deg = 15.0 + 120.0 * b;
+    for (float off : {-6.f, 6.f}) {  // both edges of each blade
+      blades[b].lines.push_back(static_cast<int>(lines.size()));
+      lines.push_back(ray(centre, blades[b].angle_deg, 12.f, 90.f, off));
+    }
+  }
+  HubIntersections crossings;
+  cv::Point2f hub;
+  ASSERT_TRUE(locate_hub(lines, blades, vertical_tower(205.f), {205.f, 120.f}, 10.f, HubParams{},
+                         crossings, hub));
+  EXPECT_EQ(crossings.kept.size(), 12u);
+  EXPECT_NEAR(hub.x, centre.x, 0.05);
+  EXPECT_NEAR(hub.y, centre.y, 0.05);
+}
+
+TEST(Hub, CrossingsFarFromTheTowerAreIgnored) {
+  const cv::Point2f centre(210.f, 100.f);
+  std::vector<Segment> lines = {ray(centre, 0, 10, 80), ray(centre, 120, 10, 80)};
+  std::vector<Blade> blades(2);
+  blades[0].lines = {0};
+  blades[1].lines = {1};
+  HubIntersections crossings;
+  cv::Point2f hub;
+  // The tower 100 px away: 10 widths, outside the 3-width gate.
+  EXPECT_FALSE(locate_hub(lines, blades, vertical_tower(310.f), {310.f, 120.f}, 10.f, HubParams{},
+                          crossings, hub));
+  EXPECT_EQ(crossings.rejected, 1);
+}
+
+TEST(Hub, BladeAxisFitIsSubPixelOnADrawnBlade) {
+  cv::Mat img(270, 480, CV_8UC1, cv::Scalar(60));
+  const cv::Point2d hub(240.3, 120.7);
+  for (double deg : {30.0, 150.0, 270.0}) {
+    const double a = deg * CV_PI / 180.0;
+    const cv::Point2d d(std::sin(a), -std::cos(a)), n(-d.y, d.x);
+    std::vector<cv::Point> poly;
+    for (const cv::Point2d& p : {hub + n * 9.0, hub + d * 200.0 + n * 3.0, hub + d * 200.0 - n * 3.0,
+                                 hub - n * 9.0}) {
+      poly.emplace_back(static_cast<int>(std::lround(p.x * 256)), static_cast<int>(std::lround(p.y * 256)));
+    }
+    cv::fillConvexPoly(img, poly, cv::Scalar(200), cv::LINE_AA, 8);
+  }
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  std::vector<BladeAxis> axes;
+  for (double deg : {30.0, 150.0, 270.0}) {
+    BladeAxis axis;
+    // A rough start, 3 px off, as the line-based estimate gives it.
+    ASSERT_TRUE(fit_blade_axis(img, hub + cv::Point2d(3, -2), deg + 2.0, 12.0, BladeAxisParams{}, axis));
+    EXPECT_LT(axis.rms_px, 0.3);
+    axes.push_back(axis);
+  }
+  cv::Point2d crossing;
+  ASSERT_TRUE(intersect_axes(axes, crossing));
+  EXPECT_NEAR(crossing.x, hub.x, 0.25);
+  EXPECT_NEAR(crossing.y, hub.y, 0.25);
+}
+
+TEST(Hub, FoundWithinTwoPixelsOnClearViews) {
+  for (double distance : {30.0, 50.0, 70.0}) {
+    for (double yaw : {-30.0, 0.0, 25.0}) {
+      const auto r = render(easy_view(distance, yaw, 40.0 + distance));
+      Detector detector;
+      const Detection& d = detector.detect(r.grey, 0.0);
+      EXPECT_LT(hub_error(d, r.truth), 2.0)
+          << "distance " << distance << " yaw " << yaw << ": " << to_string(d.failure);
+    }
+  }
+}
