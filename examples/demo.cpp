@@ -27,12 +27,17 @@ int main(int argc, char** argv) {
   std::string out = "out/demo";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::atoi(argv[i + 1]);
-    else if (a == "--width") width = std::atoi(argv[i + 1]);
-    else if (a == "--height") height = std::atoi(argv[i + 1]);
-    else if (a == "--out") out = argv[i + 1];
+    if (a == "--frames")
+      frames = std::atoi(argv[i + 1]);
+    else if (a == "--width")
+      width = std::atoi(argv[i + 1]);
+    else if (a == "--height")
+      height = std::atoi(argv[i + 1]);
+    else if (a == "--out")
+      out = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--width W] [--height H] [--out DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--frames N] [--width W] [--height H] [--out DIR]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -63,10 +68,11 @@ int main(int argc, char** argv) {
     if (d.found) {
       const double err = std::hypot(d.hub.x - truth.hub_px.x(), d.hub.y - truth.hub_px.y());
       errors.push_back(err);
-      std::printf("frame %3zu  range %5.1f m  yaw %+5.1f deg | hub (%6.1f,%6.1f) truth (%6.1f,%6.1f) "
-                  "err %5.2f px | blades %zu | %.2f ms\n",
-                  i, truth.distance_tower_m, truth.yaw_deg, d.hub.x, d.hub.y, truth.hub_px.x(),
-                  truth.hub_px.y(), err, d.blades.size(), ms);
+      std::printf(
+          "frame %3zu  range %5.1f m  yaw %+5.1f deg | hub (%6.1f,%6.1f) truth (%6.1f,%6.1f) "
+          "err %5.2f px | blades %zu | %.2f ms\n",
+          i, truth.distance_tower_m, truth.yaw_deg, d.hub.x, d.hub.y, truth.hub_px.x(),
+          truth.hub_px.y(), err, d.blades.size(), ms);
     } else {
       std::printf("frame %3zu  range %5.1f m  yaw %+5.1f deg | no hub (%s) | %.2f ms\n", i,
                   truth.distance_tower_m, truth.yaw_deg, to_string(d.failure), ms);
@@ -74,9 +80,10 @@ int main(int argc, char** argv) {
   }
   std::sort(errors.begin(), errors.end());
   std::sort(times.begin(), times.end());
-  std::printf("\nhub found in %zu of %zu frames, median error %.2f px, median %.2f ms per frame; "
-              "annotated frames in %s/\n",
-              errors.size(), approach.size(), errors.empty() ? NAN : errors[errors.size() / 2],
-              times[times.size() / 2], out.c_str());
+  std::printf(
+      "\nhub found in %zu of %zu frames, median error %.2f px, median %.2f ms per frame; "
+      "annotated frames in %s/\n",
+      errors.size(), approach.size(), errors.empty() ? NAN : errors[errors.size() / 2],
+      times[times.size() / 2], out.c_str());
   return errors.empty() ? 1 : 0;
 }

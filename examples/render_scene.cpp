@@ -21,10 +21,11 @@ using namespace turbinenav;
 namespace {
 
 int usage(const char* argv0) {
-  std::fprintf(stderr,
-               "usage: %s [--scenario approach|random|empty] [--frames N] [--width W] [--height H]\n"
-               "          [--hfov DEG] [--seed S] [--out DIR]\n",
-               argv0);
+  std::fprintf(
+      stderr,
+      "usage: %s [--scenario approach|random|empty] [--frames N] [--width W] [--height H]\n"
+      "          [--hfov DEG] [--seed S] [--out DIR]\n",
+      argv0);
   return 2;
 }
 
@@ -39,25 +40,36 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage(argv[0]);
     const char* v = argv[++i];
-    if (a == "--scenario") scenario = v;
-    else if (a == "--frames") frames = std::atoi(v);
-    else if (a == "--width") width = std::atoi(v);
-    else if (a == "--height") height = std::atoi(v);
-    else if (a == "--hfov") hfov = std::atof(v);
-    else if (a == "--seed") seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--out") out = v;
-    else return usage(argv[0]);
+    if (a == "--scenario")
+      scenario = v;
+    else if (a == "--frames")
+      frames = std::atoi(v);
+    else if (a == "--width")
+      width = std::atoi(v);
+    else if (a == "--height")
+      height = std::atoi(v);
+    else if (a == "--hfov")
+      hfov = std::atof(v);
+    else if (a == "--seed")
+      seed = std::strtoull(v, nullptr, 10);
+    else if (a == "--out")
+      out = v;
+    else
+      return usage(argv[0]);
   }
-  if (frames < 1 || width < 16 || height < 16 || hfov <= 1.0 || hfov >= 179.0) return usage(argv[0]);
+  if (frames < 1 || width < 16 || height < 16 || hfov <= 1.0 || hfov >= 179.0)
+    return usage(argv[0]);
   const Intrinsics k = Intrinsics::from_hfov(width, height, hfov);
   std::vector<SceneSpec> specs;
   std::mt19937_64 rng(seed);
   if (scenario == "approach") {
     specs = approach_sequence(k, frames, seed);
   } else if (scenario == "random") {
-    for (int i = 0; i < frames; ++i) specs.push_back(random_view(rng, k));
+    for (int i = 0; i < frames; ++i)
+      specs.push_back(random_view(rng, k));
   } else if (scenario == "empty") {
-    for (int i = 0; i < frames; ++i) specs.push_back(random_empty_view(rng, k, i % 2 == 1));
+    for (int i = 0; i < frames; ++i)
+      specs.push_back(random_empty_view(rng, k, i % 2 == 1));
   } else {
     return usage(argv[0]);
   }
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
     truth << truth_csv_row(static_cast<int>(i), specs[i], gt);
     edges << tower_edges_csv_rows(static_cast<int>(i), gt);
   }
-  std::printf("%zu frames of %dx%d in %s (truth.csv, tower_edges.csv)\n", specs.size(), width, height,
-              out.c_str());
+  std::printf("%zu frames of %dx%d in %s (truth.csv, tower_edges.csv)\n", specs.size(), width,
+              height, out.c_str());
   return 0;
 }

@@ -28,7 +28,9 @@ Intrinsics Intrinsics::supersampled(int factor) const {
   return k;
 }
 
-double Intrinsics::hfov_deg() const { return rad2deg(2.0 * std::atan(0.5 * width / fx)); }
+double Intrinsics::hfov_deg() const {
+  return rad2deg(2.0 * std::atan(0.5 * width / fx));
+}
 
 Camera::Camera(const Intrinsics& intrinsics, const Pose& pose) : k_(intrinsics), pose_(pose) {
   const double h = deg2rad(pose.heading_deg);

@@ -103,8 +103,8 @@ GroundTruth compute_ground_truth(const SceneSpec& spec) {
     }
   }
   const int last = k.height - 1;
-  gt.tower_reaches_bottom = !std::isnan(gt.tower_left_x[last]) &&
-                            gt.tower_right_x[last] >= -0.5 && gt.tower_left_x[last] < k.width - 0.5;
+  gt.tower_reaches_bottom = !std::isnan(gt.tower_left_x[last]) && gt.tower_right_x[last] >= -0.5 &&
+                            gt.tower_left_x[last] < k.width - 0.5;
   if (!std::isnan(gt.tower_top_px.y())) {
     // The outline's tangent points can end a row or two off the axis' top.
     const int first = std::clamp(static_cast<int>(std::floor(gt.tower_top_px.y())) - 2, 0, last);

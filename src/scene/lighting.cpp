@@ -39,8 +39,13 @@ Lighting make_lighting(const WorldSpec& world, double exposure) {
   }
   l.cloud_rgb = world.sky == Sky::kOvercast ? Eigen::Vector3f(160.f, 163.f, 170.f)
                                             : Eigen::Vector3f(228.f, 229.f, 233.f);
-  l.ground_rgb = world.terrain == Terrain::kSea ? Eigen::Vector3f(55.f, 78.f, 100.f)
-                                                : Eigen::Vector3f(78.f, 96.f, 58.f);
+  // Ground reflectance (grass, or sea) under the same sun and sky as the turbine.
+  const Eigen::Vector3f albedo = world.terrain == Terrain::kSea
+                                     ? Eigen::Vector3f(0.20f, 0.27f, 0.34f)
+                                     : Eigen::Vector3f(0.28f, 0.36f, 0.21f);
+  const Eigen::Vector3f irradiance =
+      l.sun_rgb * static_cast<float>(std::max(std::sin(el), 0.0)) + l.ambient_rgb;
+  l.ground_rgb = albedo.cwiseProduct(irradiance);
   const float e = static_cast<float>(exposure);
   l.exposure = e;
   l.sun_rgb *= e;
@@ -48,7 +53,7 @@ Lighting make_lighting(const WorldSpec& world, double exposure) {
   l.zenith_rgb *= e;
   l.horizon_rgb *= e;
   l.cloud_rgb *= e;
-  l.ground_rgb *= e * (0.6f + 0.4f * static_cast<float>(std::sin(std::max(el, 0.1))));
+  l.ground_rgb *= e;
   return l;
 }
 

@@ -9,7 +9,9 @@ namespace turbinenav::scene {
 namespace {
 constexpr int kMask = NoiseTexture::kSize - 1;
 
-float smooth(float t) { return t * t * (3.0f - 2.0f * t); }
+float smooth(float t) {
+  return t * t * (3.0f - 2.0f * t);
+}
 }  // namespace
 
 NoiseTexture::NoiseTexture(std::uint64_t seed, int octaves)
@@ -24,7 +26,8 @@ NoiseTexture::NoiseTexture(std::uint64_t seed, int octaves)
     const int cells = 4 << o;
     const int step = kSize / cells;
     std::vector<float> lattice(cells * cells);
-    for (float& v : lattice) v = uniform(rng);
+    for (float& v : lattice)
+      v = uniform(rng);
     for (int y = 0; y < kSize; ++y) {
       const int cy = y / step;
       const float fy = smooth(static_cast<float>(y % step) / step);
@@ -43,7 +46,8 @@ NoiseTexture::NoiseTexture(std::uint64_t seed, int octaves)
     total += amplitude;
     amplitude *= 0.5f;
   }
-  for (float& v : texels_) v /= total;
+  for (float& v : texels_)
+    v /= total;
 }
 
 float NoiseTexture::sample(double u, double v) const {

@@ -76,12 +76,14 @@ struct SceneRenderer::Impl {
 
   void draw(const Camera& cam, const Polygon3& poly) {
     std::array<Eigen::Vector3d, 8> c, clipped;
-    for (int i = 0; i < poly.count; ++i) c[i] = cam.to_camera(poly.pts[i]);
+    for (int i = 0; i < poly.count; ++i)
+      c[i] = cam.to_camera(poly.pts[i]);
     const int n = clip_half(c.data(), poly.count, clipped.data(),
                             [](const Eigen::Vector3d& p) { return p.z() - kNear; });
     if (n < 3) return;
     std::array<Eigen::Vector2d, 8> px;
-    for (int i = 0; i < n; ++i) px[i] = cam.project_camera(clipped[i]);
+    for (int i = 0; i < n; ++i)
+      px[i] = cam.project_camera(clipped[i]);
     fill(px.data(), n, poly.rgb);
   }
 };
@@ -116,7 +118,8 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
   m.fine_alpha.create(k.height * s, k.width * s, CV_8UC1);
   m.fine_colour.setTo(cv::Scalar::all(0));
   m.fine_alpha.setTo(cv::Scalar::all(0));
-  for (const Polygon3& poly : m.polys) m.draw(fine, poly);
+  for (const Polygon3& poly : m.polys)
+    m.draw(fine, poly);
 
   m.overlays.clear();
   scene::append_uav_parts(spec.uav, k, light, m.overlays);
@@ -127,7 +130,8 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
       const size_t j = part.pts.size() - 1 - i;
       const cv::Point2d q[4] = {part.pts[i], part.pts[i + 1], part.pts[j - 1], part.pts[j]};
       Eigen::Vector2d f[4];
-      for (int c = 0; c < 4; ++c) f[c] = Eigen::Vector2d(q[c].x * s + (s - 1) / 2.0, q[c].y * s + (s - 1) / 2.0);
+      for (int c = 0; c < 4; ++c)
+        f[c] = Eigen::Vector2d(q[c].x * s + (s - 1) / 2.0, q[c].y * s + (s - 1) / 2.0);
       m.fill(f, 4, part.rgb);
     }
   }
@@ -151,7 +155,8 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
   }
 
   const SensorSpec& sensor = spec.sensor;
-  if (sensor.blur_sigma > 0.05) cv::GaussianBlur(m.frame, m.frame, cv::Size(0, 0), sensor.blur_sigma);
+  if (sensor.blur_sigma > 0.05)
+    cv::GaussianBlur(m.frame, m.frame, cv::Size(0, 0), sensor.blur_sigma);
   if (sensor.motion_blur_px >= 1.0) {
     const int len = static_cast<int>(std::ceil(sensor.motion_blur_px)) | 1;
     cv::Mat kernel = cv::Mat::zeros(len, len, CV_32F);

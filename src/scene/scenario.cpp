@@ -11,10 +11,13 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-bool chance(std::mt19937_64& rng, double p) { return uniform(rng, 0.0, 1.0) < p; }
+bool chance(std::mt19937_64& rng, double p) {
+  return uniform(rng, 0.0, 1.0) < p;
+}
 
 Eigen::Vector2d rotate_ccw(const Eigen::Vector2d& v, double rad) {
-  return {std::cos(rad) * v.x() - std::sin(rad) * v.y(), std::sin(rad) * v.x() + std::cos(rad) * v.y()};
+  return {std::cos(rad) * v.x() - std::sin(rad) * v.y(),
+          std::sin(rad) * v.x() + std::cos(rad) * v.y()};
 }
 
 }  // namespace
@@ -86,16 +89,19 @@ SceneSpec random_view(std::mt19937_64& rng, const Intrinsics& k, const ViewRange
   randomise_world(rng, spec);
   const double distance = uniform(rng, ranges.min_distance, ranges.max_distance);
   const double yaw = uniform(rng, -ranges.max_yaw_deg, ranges.max_yaw_deg);
-  // Near the rotor centre's height, as the mission flies: at most max_elevation_deg off.
-  const double max_height =
-      std::min(ranges.max_height_m, distance * std::tan(deg2rad(ranges.max_elevation_deg)));
-  const double height = uniform(rng, -max_height, max_height);
+  // The gimbal holds the camera level and the UAV climbs or descends to frame
+  // the hub (the paper's T1): the hub's row comes from the camera's height,
+  // its column from the heading.
   const double u = uniform(rng, ranges.hub_x_min, ranges.hub_x_max) * k.width;
   const double v = uniform(rng, ranges.hub_y_min, ranges.hub_y_max) * k.height;
+  const double pitch = uniform(rng, -ranges.max_pitch_deg, ranges.max_pitch_deg);
+  const double elevation = std::atan((k.cy - v) / k.fy) + deg2rad(pitch);  // of the hub
   const double heading_off = rad2deg(std::atan((k.cx - u) / k.fx));
-  const double pitch_off = rad2deg(std::atan((v - k.cy) / k.fy));
   const double roll = uniform(rng, -ranges.max_roll_deg, ranges.max_roll_deg);
-  spec.pose = pose_facing_hub(spec.turbine, distance, yaw, height, heading_off, pitch_off, roll);
+  // The rotor centre's horizontal range differs from the tower's by at most the hub offset.
+  const double height = -distance * std::tan(elevation);
+  spec.pose = pose_facing_hub(spec.turbine, distance, yaw, height, heading_off, 0.0, roll);
+  spec.pose.pitch_deg = pitch;
 
   const int others = std::uniform_int_distribution<int>(0, ranges.max_other_turbines)(rng);
   for (int i = 0; i < others; ++i) {

@@ -22,9 +22,12 @@ double TurbineSpec::tower_radius_at(double z) const {
 
 const char* to_string(Sky sky) {
   switch (sky) {
-    case Sky::kClear: return "clear";
-    case Sky::kCloudy: return "cloudy";
-    case Sky::kOvercast: return "overcast";
+    case Sky::kClear:
+      return "clear";
+    case Sky::kCloudy:
+      return "cloudy";
+    case Sky::kOvercast:
+      return "overcast";
   }
   return "?";
 }

@@ -29,15 +29,18 @@ std::string truth_csv_row(int frame, const SceneSpec& s, const GroundTruth& t) {
                    t.tower_width_at_top_px, t.distance_tower_m, t.distance_hub_m, t.yaw_deg,
                    t.blade_angles_deg[0], t.blade_angles_deg[1], t.blade_angles_deg[2]})
     row += "," + num(v);
-  for (bool b : {t.hub_in_view, t.tower_in_view, t.turbine_in_view}) row += b ? ",1" : ",0";
+  for (bool b : {t.hub_in_view, t.tower_in_view, t.turbine_in_view})
+    row += b ? ",1" : ",0";
   row += std::string(",") + to_string(s.world.sky);
-  for (double v : {s.pose.position.x(), s.pose.position.y(), s.pose.position.z(), s.pose.heading_deg,
-                   s.pose.pitch_deg, s.pose.roll_deg})
+  for (double v : {s.pose.position.x(), s.pose.position.y(), s.pose.position.z(),
+                   s.pose.heading_deg, s.pose.pitch_deg, s.pose.roll_deg})
     row += "," + num(v);
   return row + "\n";
 }
 
-std::string tower_edges_csv_header() { return "frame,row,left_x,right_x\n"; }
+std::string tower_edges_csv_header() {
+  return "frame,row,left_x,right_x\n";
+}
 
 std::string tower_edges_csv_rows(int frame, const GroundTruth& t) {
   std::string out;

@@ -67,8 +67,8 @@ bool in_nacelle_shadow(const TurbineSpec& t, const NacelleFrame& nacelle, const 
          ray_hits_sphere(t.rotor_centre(), t.spinner_radius, p, sun);
 }
 
-void push(std::vector<Polygon3>& out, const Eigen::Vector3d& eye, std::initializer_list<Eigen::Vector3d> pts,
-          const Eigen::Vector3f& rgb) {
+void push(std::vector<Polygon3>& out, const Eigen::Vector3d& eye,
+          std::initializer_list<Eigen::Vector3d> pts, const Eigen::Vector3f& rgb) {
   Polygon3 poly;
   poly.count = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -99,11 +99,14 @@ void append_tower(const TurbineSpec& t, const NacelleFrame& nacelle, const Eigen
   std::vector<double> heights;
   const double h = t.tower_height;
   if (detail == Detail::kFull) {
-    for (double f : {0.0, 0.2, 0.4, 0.55, 0.7, 0.8}) heights.push_back(f * h);
+    for (double f : {0.0, 0.2, 0.4, 0.55, 0.7, 0.8})
+      heights.push_back(f * h);
     const double fine_start = std::max(0.8 * h + 1.0, h - 14.0);
-    for (double z = fine_start; z < h; z += 0.35) heights.push_back(z);
+    for (double z = fine_start; z < h; z += 0.35)
+      heights.push_back(z);
   } else {
-    for (double f : {0.0, 0.35, 0.7, 0.9}) heights.push_back(f * h);
+    for (double f : {0.0, 0.35, 0.7, 0.9})
+      heights.push_back(f * h);
   }
   heights.push_back(h);
   const int facets = detail == Detail::kFull ? 32 : 6;
@@ -151,8 +154,8 @@ void append_nacelle(const TurbineSpec& t, const NacelleFrame& n, const Eigen::Ve
   for (const Face& f : faces) {
     if (f.normal.dot(eye - f.centre) <= 0.0) continue;
     const bool shadow = f.normal.dot(light.sun) <= 0.0;
-    const Eigen::Vector3f rgb =
-        finish(light, shade(light, f.normal, t.albedo * 0.97, shadow), f.centre, eye, haze_distance);
+    const Eigen::Vector3f rgb = finish(light, shade(light, f.normal, t.albedo * 0.97, shadow),
+                                       f.centre, eye, haze_distance);
     push(out, eye,
          {f.centre - f.e1 - f.e2, f.centre + f.e1 - f.e2, f.centre + f.e1 + f.e2,
           f.centre - f.e1 + f.e2},
@@ -165,8 +168,8 @@ void append_spinner(const TurbineSpec& t, const Eigen::Vector3d& eye, const Ligh
   // Profile of the nose cone: (position along the axis, radius), in spinner
   // radii. Flat facets must be small enough that their shading steps do not
   // read as edges, which a smooth spinner does not have.
-  static const double kProfile[][2] = {{-0.6, 0.95}, {0.0, 1.0}, {0.5, 0.93}, {0.9, 0.72},
-                                       {1.2, 0.42},  {1.4, 0.0}};
+  static const double kProfile[][2] = {{-0.6, 0.95}, {0.0, 1.0},  {0.5, 0.93},
+                                       {0.9, 0.72},  {1.2, 0.42}, {1.4, 0.0}};
   constexpr int kKnots = sizeof(kProfile) / sizeof(kProfile[0]);
   const int rings = detail == Detail::kFull ? 24 : 5;
   const int segments = detail == Detail::kFull ? 72 : 8;
@@ -216,11 +219,13 @@ double chord_at(const TurbineSpec& t, double r) {
   const double widest = t.spinner_radius + 0.22 * t.blade_length;
   if (r <= widest) {
     const double f = (r - root) / (widest - root);
-    return t.blade_root_chord + (t.blade_max_chord - t.blade_root_chord) * std::sqrt(std::max(f, 0.0));
+    return t.blade_root_chord +
+           (t.blade_max_chord - t.blade_root_chord) * std::sqrt(std::max(f, 0.0));
   }
   // A slightly curved trailing edge, as on real blades.
   const double f = (t.blade_length - r) / (t.blade_length - widest);
-  return t.blade_tip_chord + (t.blade_max_chord - t.blade_tip_chord) * std::pow(std::max(f, 0.0), 1.25);
+  return t.blade_tip_chord +
+         (t.blade_max_chord - t.blade_tip_chord) * std::pow(std::max(f, 0.0), 1.25);
 }
 
 void append_blades(const TurbineSpec& t, const Eigen::Vector3d& eye, const Lighting& light,
@@ -231,7 +236,8 @@ void append_blades(const TurbineSpec& t, const Eigen::Vector3d& eye, const Light
   const double widest = t.spinner_radius + 0.22 * t.blade_length;
   std::vector<double> stations = {root, 0.5 * (root + widest), widest};
   const int outer = detail == Detail::kFull ? 8 : 3;
-  for (int i = 1; i <= outer; ++i) stations.push_back(widest + (t.blade_length - widest) * i / outer);
+  for (int i = 1; i <= outer; ++i)
+    stations.push_back(widest + (t.blade_length - widest) * i / outer);
   const double pitch = deg2rad(t.blade_pitch_deg);
 
   for (int k = 0; k < 3; ++k) {
@@ -266,8 +272,8 @@ double tower_tangent_half_angle(double radius, double eye_distance) {
   return std::acos(radius / eye_distance);
 }
 
-std::array<Eigen::Vector3d, 2> tower_outline_points(const TurbineSpec& t, const Eigen::Vector3d& eye,
-                                                    double z) {
+std::array<Eigen::Vector3d, 2> tower_outline_points(const TurbineSpec& t,
+                                                    const Eigen::Vector3d& eye, double z) {
   const Eigen::Vector2d to_eye = eye.head<2>() - t.base;
   const double phi_eye = std::atan2(to_eye.y(), to_eye.x());
   const double r = t.tower_radius_at(z);

@@ -15,8 +15,10 @@ Polygon2 leg(const Intrinsics& k, double x_bottom, double x_top, double y_top,
   const double half_bottom = 0.028 * w;
   const double half_top = 0.016 * w;
   Polygon2 p;
-  p.pts = {{x_bottom - half_bottom, h * 1.05}, {x_bottom + half_bottom, h * 1.05},
-           {x_top + half_top, y_top}, {x_top - half_top, y_top}};
+  p.pts = {{x_bottom - half_bottom, h * 1.05},
+           {x_bottom + half_bottom, h * 1.05},
+           {x_top + half_top, y_top},
+           {x_top - half_top, y_top}};
   p.rgb = rgb;
   return p;
 }

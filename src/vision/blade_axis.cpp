@@ -53,28 +53,51 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   int n = 0;
 
   for (int k = 0; k < count; ++k) {
-    const double t = scale_px * (p.first_station_widths +
-                                 (p.last_station_widths - p.first_station_widths) * k / (count - 1));
+    const double t =
+        scale_px * (p.first_station_widths +
+                    (p.last_station_widths - p.first_station_widths) * k / (count - 1));
     const cv::Point2d c = hub + dir * t;
-    bool inside = true;
-    for (int i = 0; i < samples && inside; ++i) {
+    // Near the frame's edge only part of the profile exists; both blade edges
+    // must still be inside it.
+    int first = -1, last = -1;
+    for (int i = 0; i < samples; ++i) {
       const double o = -half + i * step;
       profile[i] = sample(smoothed, c.x + normal.x * o, c.y + normal.y * o);
-      inside = std::isfinite(profile[i]);
+      if (std::isfinite(profile[i])) {
+        if (first < 0) first = i;
+        last = i;
+      } else if (first >= 0) {
+        break;
+      }
     }
-    if (!inside) continue;
+    if (first < 0 || last - first < samples / 2) continue;
     // Derivative per pixel across the blade; the two edges have opposite signs.
-    int i_max = 1, i_min = 1;
-    for (int i = 1; i + 1 < samples; ++i) {
+    for (int i = first + 1; i < last; ++i)
       slope[i] = (profile[i + 1] - profile[i - 1]) / static_cast<float>(2.0 * step);
-      if (slope[i] > slope[i_max]) i_max = i;
-      if (slope[i] < slope[i_min]) i_min = i;
+    // The pair of opposite edges that best brackets the expected axis: both
+    // strong and alike, their midpoint near the profile's centre (where the
+    // current hub puts the blade). The strongest gradients alone can belong to
+    // a horizon or a tower crossing the profile.
+    int i_max = -1, i_min = -1;
+    double best = 0.0;
+    const int centre = samples / 2;
+    for (int i = first + 2; i <= last - 2; ++i) {
+      if (!(slope[i] >= p.min_edge_contrast && slope[i] >= slope[i - 1] &&
+            slope[i] >= slope[i + 1]))
+        continue;
+      for (int j = first + 2; j <= last - 2; ++j) {
+        if (!(-slope[j] >= p.min_edge_contrast && slope[j] <= slope[j - 1] &&
+              slope[j] <= slope[j + 1]))
+          continue;
+        const double weak = std::min<double>(slope[i], -slope[j]);
+        const double strong = std::max<double>(slope[i], -slope[j]);
+        if (strong > 4.0 * weak) continue;
+        const double off_centre = std::abs(0.5 * (i + j) - centre) / (samples / 2.0);
+        const double score = weak * (1.0 - 0.7 * off_centre);
+        if (score > best) best = score, i_max = i, i_min = j;
+      }
     }
-    if (i_max < 2 || i_min < 2 || i_max > samples - 3 || i_min > samples - 3) continue;
-    if (slope[i_max] < p.min_edge_contrast || -slope[i_min] < p.min_edge_contrast) continue;
-    // The edges should be comparably strong: one blade, not a blade and a horizon.
-    const double ratio = slope[i_max] / -slope[i_min];
-    if (ratio > 4.0 || ratio < 0.25) continue;
+    if (i_max < 0) continue;
     const double e1 = -half + vertex(slope.data(), i_max) * step;
     const double e2 = -half + vertex(slope.data(), i_min) * step;
     found[n++] = {t, 0.5 * (e1 + e2), std::abs(e1 - e2)};
@@ -86,7 +109,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   use.fill(1);
   double c0 = 0.0, c1 = 0.0;
   int used = 0;
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < n; ++round) {
     double st = 0, sc = 0, stt = 0, stc = 0;
     used = 0;
     for (int i = 0; i < n; ++i) {
@@ -121,11 +144,14 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
     ++used;
   }
   if (used < p.min_stations) return false;
+  axis.rms_px = std::sqrt(ss / used);
+  if (axis.rms_px > p.max_residual_px) return false;
+  // The fitted axis must run along the blade it was started on.
+  if (std::abs(c1) > std::tan(p.max_turn_deg * CV_PI / 180.0)) return false;
   axis.point = hub + normal * c0;
   const cv::Point2d d = dir + normal * c1;
   axis.direction = d * (1.0 / std::hypot(d.x, d.y));
   axis.stations = used;
-  axis.rms_px = std::sqrt(ss / used);
   axis.chord_px = chord / used;
   return true;
 }

@@ -79,7 +79,8 @@ void group_blades(const std::vector<Segment>& lines, const std::vector<int>& sel
 void vote_blades(std::vector<Blade>& blades, const BladeParams& params,
                  std::vector<Blade>& rejected) {
   rejected.clear();
-  for (Blade& b : blades) b.votes = 0;
+  for (Blade& b : blades)
+    b.votes = 0;
   for (size_t i = 0; i < blades.size(); ++i) {
     for (size_t j = i + 1; j < blades.size(); ++j) {
       const double between = angle_between_deg(blades[i].angle_deg, blades[j].angle_deg);
@@ -128,7 +129,8 @@ bool best_rotor(const std::vector<Blade>& groups, const BladeParams& params,
           continue;
         }
         for (size_t k = j + 1; k < n; ++k) {
-          if (!consistent(groups[i], groups[k], params) || !consistent(groups[j], groups[k], params))
+          if (!consistent(groups[i], groups[k], params) ||
+              !consistent(groups[j], groups[k], params))
             continue;
           const float len = groups[i].length_sum + groups[j].length_sum + groups[k].length_sum;
           if (len > best) best = len, pick[0] = i, pick[1] = j, pick[2] = k, picked = 3;

@@ -36,9 +36,11 @@ bool find_convergence(const std::vector<Segment>& lines, const std::vector<char>
       if (x.y < top || x.y > bottom) continue;
       const float axis = tower.axis_x_at(x.y);
       if (!(std::abs(x.x - axis) <= side)) continue;
-      const double c = std::abs(undirected_between_deg(undirected_deg(lines[i]), undirected_deg(lines[j])));
+      const double c =
+          std::abs(undirected_between_deg(undirected_deg(lines[i]), undirected_deg(lines[j])));
       const double s = std::max(min_sin, std::sin(c * CV_PI / 180.0));
-      crossings.push_back({x, static_cast<float>(std::sqrt(lines[i].length() * lines[j].length()) * s)});
+      crossings.push_back(
+          {x, static_cast<float>(std::sqrt(lines[i].length() * lines[j].length()) * s)});
     }
   }
   if (crossings.empty()) return false;

@@ -7,12 +7,18 @@ namespace turbinenav {
 
 const char* to_string(DetectFailure failure) {
   switch (failure) {
-    case DetectFailure::kNone: return "none";
-    case DetectFailure::kNoLines: return "no-lines";
-    case DetectFailure::kNoTower: return "no-tower";
-    case DetectFailure::kTooFewBlades: return "too-few-blades";
-    case DetectFailure::kBladesInconsistent: return "blades-inconsistent";
-    case DetectFailure::kNoHub: return "no-hub";
+    case DetectFailure::kNone:
+      return "none";
+    case DetectFailure::kNoLines:
+      return "no-lines";
+    case DetectFailure::kNoTower:
+      return "no-tower";
+    case DetectFailure::kTooFewBlades:
+      return "too-few-blades";
+    case DetectFailure::kBladesInconsistent:
+      return "blades-inconsistent";
+    case DetectFailure::kNoHub:
+      return "no-hub";
   }
   return "?";
 }
@@ -36,7 +42,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
 
   const cv::Size size = grey.size();
   // Every tower edge is kept out of the blade search, whichever tower wins.
-  find_towers(r.lines, size, roll_deg, params_.tower, r.towers, excluded_);
+  find_towers(r.lines, edge_detector_.smoothed(), roll_deg, params_.tower, r.towers, excluded_);
   if (r.towers.empty()) {
     r.failure = DetectFailure::kNoTower;
     return r;
@@ -101,21 +107,29 @@ void Detector::refine_with_axes(double roll_deg) {
   cv::Point2d hub = start;
   const double max_shift = params_.axes_max_shift_widths * r.scale_px;
   const double down = wrap_deg(180.0 - roll_deg);
+  directions_.clear();
+  for (const Blade& b : r.blades)
+    directions_.push_back(b.angle_deg);
+  if (r.blades.size() == 2) {
+    // With two blades seen, the third is roughly opposite their bisector.
+    const double a = r.blades[0].angle_deg, b = r.blades[1].angle_deg;
+    const double bisector = wrap_deg(a + 0.5 * std::remainder(b - a, 360.0));
+    directions_.push_back(wrap_deg(bisector + 180.0));
+  }
   // Twice: the profiles are placed from the hub, so a better hub places them better.
   for (int round = 0; round < 2; ++round) {
     axes_.clear();
-    for (const Blade& b : r.blades) {
+    for (double angle : directions_) {
       // In front of the tower a blade's edges are lost among the tower's own.
-      if (angle_between_deg(b.angle_deg, down) < params_.axes_tower_clearance_deg) continue;
+      if (angle_between_deg(angle, down) < params_.axes_tower_clearance_deg) continue;
       BladeAxis axis;
-      if (fit_blade_axis(edge_detector_.smoothed(), hub, b.angle_deg, r.scale_px, params_.axes,
-                         axis))
+      if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
         axes_.push_back(axis);
     }
-    cv::Point2d crossing;
-    if (!intersect_axes(axes_, crossing)) return;
-    if (std::hypot(crossing.x - start.x, crossing.y - start.y) > max_shift) return;
-    hub = crossing;
+    cv::Point2d refined;
+    if (!intersect_axes(axes_, refined)) return;
+    if (std::hypot(refined.x - start.x, refined.y - start.y) > max_shift) return;
+    hub = refined;
     r.hub = cv::Point2f(hub);
     r.axes = axes_;
   }

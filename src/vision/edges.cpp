@@ -30,8 +30,7 @@ double median_gradient(const cv::Mat& dx, const cv::Mat& dy) {
   return 0.0;
 }
 
-EdgeThresholds EdgeDetector::detect(const cv::Mat& grey, const EdgeParams& params,
-                                    cv::Mat& edges) {
+EdgeThresholds EdgeDetector::detect(const cv::Mat& grey, const EdgeParams& params, cv::Mat& edges) {
   CV_Assert(grey.type() == CV_8UC1);
   if (params.blur_sigma > 0.0) {
     cv::GaussianBlur(grey, smoothed_, cv::Size(0, 0), params.blur_sigma, params.blur_sigma,

@@ -15,7 +15,9 @@ double wrap_deg(double deg) {
 }
 
 double direction_deg(cv::Point2f from, cv::Point2f to) {
-  return wrap_deg(std::atan2(to.x - from.x, -(to.y - from.y)) * kRadToDeg);
+  const double dx = static_cast<double>(to.x) - from.x;
+  const double dy = static_cast<double>(to.y) - from.y;
+  return wrap_deg(std::atan2(dx, -dy) * kRadToDeg);
 }
 
 double undirected_deg(const Segment& s) {

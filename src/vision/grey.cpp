@@ -6,15 +6,24 @@ namespace turbinenav {
 
 const char* to_string(PixelFormat format) {
   switch (format) {
-    case PixelFormat::kGray8: return "GRAY8";
-    case PixelFormat::kI420: return "I420";
-    case PixelFormat::kNV12: return "NV12";
-    case PixelFormat::kBGR: return "BGR";
-    case PixelFormat::kRGB: return "RGB";
-    case PixelFormat::kBGRx: return "BGRx";
-    case PixelFormat::kRGBx: return "RGBx";
-    case PixelFormat::kBGRA: return "BGRA";
-    case PixelFormat::kRGBA: return "RGBA";
+    case PixelFormat::kGray8:
+      return "GRAY8";
+    case PixelFormat::kI420:
+      return "I420";
+    case PixelFormat::kNV12:
+      return "NV12";
+    case PixelFormat::kBGR:
+      return "BGR";
+    case PixelFormat::kRGB:
+      return "RGB";
+    case PixelFormat::kBGRx:
+      return "BGRx";
+    case PixelFormat::kRGBx:
+      return "RGBx";
+    case PixelFormat::kBGRA:
+      return "BGRA";
+    case PixelFormat::kRGBA:
+      return "RGBA";
   }
   return "?";
 }
@@ -23,10 +32,13 @@ int bytes_per_pixel(PixelFormat format) {
   switch (format) {
     case PixelFormat::kGray8:
     case PixelFormat::kI420:
-    case PixelFormat::kNV12: return 1;
+    case PixelFormat::kNV12:
+      return 1;
     case PixelFormat::kBGR:
-    case PixelFormat::kRGB: return 3;
-    default: return 4;
+    case PixelFormat::kRGB:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -39,13 +51,22 @@ cv::Mat grey_view(PixelFormat format, int width, int height, const std::uint8_t*
   switch (format) {
     case PixelFormat::kGray8:
     case PixelFormat::kI420:
-    case PixelFormat::kNV12: return packed;
-    case PixelFormat::kBGR: cv::cvtColor(packed, scratch, cv::COLOR_BGR2GRAY); break;
-    case PixelFormat::kRGB: cv::cvtColor(packed, scratch, cv::COLOR_RGB2GRAY); break;
+    case PixelFormat::kNV12:
+      return packed;
+    case PixelFormat::kBGR:
+      cv::cvtColor(packed, scratch, cv::COLOR_BGR2GRAY);
+      break;
+    case PixelFormat::kRGB:
+      cv::cvtColor(packed, scratch, cv::COLOR_RGB2GRAY);
+      break;
     case PixelFormat::kBGRx:
-    case PixelFormat::kBGRA: cv::cvtColor(packed, scratch, cv::COLOR_BGRA2GRAY); break;
+    case PixelFormat::kBGRA:
+      cv::cvtColor(packed, scratch, cv::COLOR_BGRA2GRAY);
+      break;
     case PixelFormat::kRGBx:
-    case PixelFormat::kRGBA: cv::cvtColor(packed, scratch, cv::COLOR_RGBA2GRAY); break;
+    case PixelFormat::kRGBA:
+      cv::cvtColor(packed, scratch, cv::COLOR_RGBA2GRAY);
+      break;
   }
   return scratch;
 }

@@ -48,10 +48,11 @@ bool locate_hub(const std::vector<Segment>& lines, const std::vector<Blade>& bla
   if (out.kept.empty()) return false;
   // Stray crossings (a false blade, a kinked edge) pull a plain mean away:
   // average only those near the component-wise median.
-  std::vector<float>& xs = scratch_x(), &ys = scratch_y();
+  std::vector<float>&xs = scratch_x(), &ys = scratch_y();
   xs.clear();
   ys.clear();
-  for (const cv::Point2f& p : out.kept) xs.push_back(p.x), ys.push_back(p.y);
+  for (const cv::Point2f& p : out.kept)
+    xs.push_back(p.x), ys.push_back(p.y);
   const size_t mid = xs.size() / 2;
   std::nth_element(xs.begin(), xs.begin() + mid, xs.end());
   std::nth_element(ys.begin(), ys.begin() + mid, ys.end());
@@ -105,7 +106,8 @@ bool blade_midline(const std::vector<Segment>& lines, const Blade& blade, cv::Po
     offsets[n++] = {offset, s.length()};
   }
   if (n == 0) return false;
-  std::sort(offsets, offsets + n, [](const Offset& p, const Offset& q) { return p.value < q.value; });
+  std::sort(offsets, offsets + n,
+            [](const Offset& p, const Offset& q) { return p.value < q.value; });
   int split = 0;
   double widest = 0.0;
   for (int i = 0; i + 1 < n; ++i) {
@@ -114,7 +116,8 @@ bool blade_midline(const std::vector<Segment>& lines, const Blade& blade, cv::Po
   }
   auto mean = [&](int from, int to, double& weight) {
     double sw = 0.0, swv = 0.0;
-    for (int i = from; i < to; ++i) sw += offsets[i].weight, swv += offsets[i].weight * offsets[i].value;
+    for (int i = from; i < to; ++i)
+      sw += offsets[i].weight, swv += offsets[i].weight * offsets[i].value;
     weight = sw;
     return swv / sw;
   };
@@ -139,12 +142,13 @@ bool blade_midline(const std::vector<Segment>& lines, const Blade& blade, cv::Po
 
 }  // namespace
 
-bool refine_hub(const std::vector<Segment>& lines, const std::vector<Blade>& blades,
-                float scale_px, const HubParams& params, cv::Point2f& hub) {
+bool refine_hub(const std::vector<Segment>& lines, const std::vector<Blade>& blades, float scale_px,
+                const HubParams& params, cv::Point2f& hub) {
   cv::Point2d p(hub.x, hub.y);
   for (int iteration = 0; iteration < 3; ++iteration) {
     // Wide first, to take both edges of a blade when the start is rough; then tighter.
-    const double widths = iteration == 0 ? params.refine_inlier_widths * 2.0 : params.refine_inlier_widths;
+    const double widths =
+        iteration == 0 ? params.refine_inlier_widths * 2.0 : params.refine_inlier_widths;
     const double inlier = std::max(1.5, widths * scale_px);
     // Normal equations of sum w (n . x - offset)^2 over the blade axes.
     double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;

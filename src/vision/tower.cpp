@@ -37,7 +37,9 @@ void finish_tower(const std::vector<Segment>& lines, const std::vector<Edge>& ed
 
 }  // namespace
 
-float Tower::axis_x_at(float y) const { return 0.5f * (x_at_y(left, y) + x_at_y(right, y)); }
+float Tower::axis_x_at(float y) const {
+  return 0.5f * (x_at_y(left, y) + x_at_y(right, y));
+}
 
 float Tower::width_at(float y) const {
   if (!two_edges) return NAN;
@@ -69,6 +71,44 @@ cv::Point2f walk_up(const cv::Mat& edges, const Segment& s, int max_gap) {
   return top;
 }
 
+// Median grey levels 3-5 px beyond an edge's pieces on either side, over a few
+// rows: `left` beyond the leftmost piece, `right` beyond the rightmost.
+// Measuring beyond all pieces makes a thin bar (two close lines, a pole or a
+// distant tower) show the same background on both sides.
+struct Beside {
+  float left = 0.f, right = 0.f;
+};
+
+Beside levels_beside(const cv::Mat& grey, const std::vector<Segment>& lines,
+                     const std::vector<int>& pieces, float top, float bottom) {
+  constexpr int kRows = 7;
+  float lefts[kRows], rights[kRows];
+  int n = 0;
+  for (int k = 0; k < kRows; ++k) {
+    const float y = top + (bottom - top) * (k + 0.5f) / kRows;
+    const int row = static_cast<int>(y);
+    float lo = 1e9f, hi = -1e9f;
+    for (int i : pieces) {
+      const float x = x_at_y(lines[i], y);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    const int a = static_cast<int>(std::lround(lo)), b = static_cast<int>(std::lround(hi));
+    if (row < 0 || row >= grey.rows || a - 5 < 0 || b + 5 >= grey.cols) continue;
+    const uchar* p = grey.ptr<uchar>(row);
+    rights[n] = (p[b + 3] + p[b + 4] + p[b + 5]) / 3.f;
+    lefts[n] = (p[a - 3] + p[a - 4] + p[a - 5]) / 3.f;
+    ++n;
+  }
+  Beside out;
+  if (n == 0) return out;
+  std::nth_element(lefts, lefts + n / 2, lefts + n);
+  std::nth_element(rights, rights + n / 2, rights + n);
+  out.left = lefts[n / 2];
+  out.right = rights[n / 2];
+  return out;
+}
+
 }  // namespace
 
 void extend_tower_top(const cv::Mat& edges, int max_gap_px, Tower& tower) {
@@ -86,14 +126,10 @@ bool is_near_vertical(const Segment& s, double roll_deg, double tolerance_deg) {
   return undirected_between_deg(undirected_deg(s), expected) <= tolerance_deg;
 }
 
-bool is_tower_segment(const Segment& s, cv::Size image, double roll_deg, const TowerParams& p) {
-  return is_near_vertical(s, roll_deg, p.angle_tolerance_deg) &&
-         s.bottom_y() >= image.height * (1.0 - p.bottom_margin_frac) - 1.0;
-}
-
-void find_towers(const std::vector<Segment>& lines, cv::Size image, double roll_deg,
+void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double roll_deg,
                  const TowerParams& params, std::vector<Tower>& candidates,
                  std::vector<char>& tower_segment) {
+  const cv::Size image = grey.size();
   candidates.clear();
   tower_segment.assign(lines.size(), 0);
   const float bottom = static_cast<float>(image.height - 1);
@@ -104,9 +140,8 @@ void find_towers(const std::vector<Segment>& lines, cv::Size image, double roll_
 
   // Collinear pieces form one edge: a tower's edge breaks where its background
   // changes (sky to ground) or where a blade passes in front of it.
-  std::sort(vertical.begin(), vertical.end(), [&](int a, int b) {
-    return lines[a].length() > lines[b].length();
-  });
+  std::sort(vertical.begin(), vertical.end(),
+            [&](int a, int b) { return lines[a].length() > lines[b].length(); });
   const float merge = static_cast<float>(std::max(2.0, params.edge_merge_frac * image.width));
   std::vector<Edge> all_edges;
   for (int i : vertical) {
@@ -139,7 +174,8 @@ void find_towers(const std::vector<Segment>& lines, cv::Size image, double roll_
   std::vector<int> chain;
   for (Edge& e : all_edges) {
     chain = e.lines;
-    std::sort(chain.begin(), chain.end(), [&](int a, int b) { return lines[a].bottom_y() > lines[b].bottom_y(); });
+    std::sort(chain.begin(), chain.end(),
+              [&](int a, int b) { return lines[a].bottom_y() > lines[b].bottom_y(); });
     if (lines[chain.front()].bottom_y() < lowest_needed) continue;
     float reach = lines[chain.front()].top_y();
     size_t kept = 1;
@@ -161,25 +197,50 @@ void find_towers(const std::vector<Segment>& lines, cv::Size image, double roll_
     e.x_bottom = x_at_y(lines[e.longest], bottom);
     edges.push_back(std::move(e));
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.x_bottom < b.x_bottom; });
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& a, const Edge& b) { return a.x_bottom < b.x_bottom; });
 
-  // Pairs of edges with no third edge between them (that would be a second tower).
+  // Pairs of edges. An edge between them must be weaker than both (a shadow's
+  // boundary runs down the tower, the paper's Fig. 6), or they are not one tower.
   const float max_width = static_cast<float>(params.max_width_frac * image.width);
   struct Pair {
     size_t first, last;
-    float width;
+    float score;
   };
   std::vector<Pair> pairs;
   for (size_t i = 0; i + 1 < edges.size(); ++i) {
-    const size_t j = i + 1;
-    const float width = edges[j].x_bottom - edges[i].x_bottom;
-    if (width > max_width) continue;
-    const double angle = undirected_between_deg(undirected_deg(lines[edges[i].longest]),
-                                                undirected_deg(lines[edges[j].longest]));
-    if (angle > params.max_edge_angle_deg) continue;
-    pairs.push_back({i, j, width});
+    float strongest_inside = 0.f;
+    for (size_t j = i + 1; j < edges.size(); ++j) {
+      const float width = edges[j].x_bottom - edges[i].x_bottom;
+      if (width > max_width) break;
+      const bool blocked = strongest_inside >= std::min(edges[i].length_sum, edges[j].length_sum);
+      strongest_inside = std::max(strongest_inside, edges[j].length_sum);
+      if (blocked) continue;
+      const Segment& l = lines[edges[i].longest];
+      const Segment& r = lines[edges[j].longest];
+      if (undirected_between_deg(undirected_deg(l), undirected_deg(r)) > params.max_edge_angle_deg)
+        continue;
+      // A tower widens downward (it tapers up); a blade pointing down narrows
+      // toward its tip.
+      const float top = std::max(l.top_y(), r.top_y());
+      const float width_top = x_at_y(r, top) - x_at_y(l, top);
+      const float narrowing = width_top - width;
+      if (narrowing > std::max(1.0f, static_cast<float>(params.max_narrowing_frac) * width_top))
+        continue;
+      // Each edge must bound a region: a thin pole or distant tower has the
+      // same background on both sides of it.
+      const float span_top = std::max(top, 0.f);
+      const Beside a = levels_beside(grey, lines, edges[i].lines, span_top, bottom);
+      const Beside b = levels_beside(grey, lines, edges[j].lines, span_top, bottom);
+      const float step = static_cast<float>(params.min_edge_step);
+      if (std::abs(a.right - a.left) < step || std::abs(b.right - b.left) < step) continue;
+      // Ranked by evidence, the weaker edge's length: a blade edge beside the
+      // tower, or a distant tower (shorter below the horizon), scores lower.
+      pairs.push_back({i, j, std::min(edges[i].length_sum, edges[j].length_sum)});
+    }
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.width > b.width; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.score > b.score; });
   for (const Pair& p : pairs) {
     candidates.emplace_back();
     finish_tower(lines, edges, p.first, p.last, candidates.back());

@@ -18,7 +18,9 @@ namespace {
 
 std::vector<std::string> conditions(const SceneSpec& s, const GroundTruth& gt) {
   std::vector<std::string> c = {"all", std::string("sky:") + to_string(s.world.sky)};
-  c.push_back(gt.distance_tower_m < 30 ? "range:15-30m" : gt.distance_tower_m < 50 ? "range:30-50m" : "range:50-80m");
+  c.push_back(gt.distance_tower_m < 30   ? "range:15-30m"
+              : gt.distance_tower_m < 50 ? "range:30-50m"
+                                         : "range:50-80m");
   c.push_back(std::abs(gt.yaw_deg) < 20 ? "yaw:<20" : "yaw:20-45");
   if (s.uav.landing_gear || s.uav.propeller_guard) c.push_back("uav-parts");
   if (!s.world.other_turbines.empty()) c.push_back("other-turbines");
@@ -40,12 +42,14 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
     if (!r.truth.hub_in_view) continue;
     const auto t0 = std::chrono::steady_clock::now();
     const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
-    detect_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    detect_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     table.add(conditions(spec, r.truth), hub_error(d, r.truth));
     ++frames;
   }
   table.print();
-  std::printf("mean detection time %.2f ms per frame (unoptimised build gives more)\n", detect_ms / frames);
+  std::printf("mean detection time %.2f ms per frame (unoptimised build gives more)\n",
+              detect_ms / frames);
   const auto all = table.row("all");
   EXPECT_GE(all.rate(), 0.90);
   EXPECT_LE(all.median, 3.0);
@@ -62,8 +66,8 @@ TEST(Accuracy, NoHubWithoutATurbine) {
     const auto uav = render(random_empty_view(rng, k, true));
     hubs_uav += detector.detect(uav.grey, uav.spec.pose.roll_deg).found;
   }
-  std::printf("hubs reported: %d of 80 sky-and-ground frames, %d of 80 with UAV parts\n", hubs_empty,
-              hubs_uav);
+  std::printf("hubs reported: %d of 80 sky-and-ground frames, %d of 80 with UAV parts\n",
+              hubs_empty, hubs_uav);
   EXPECT_EQ(hubs_empty, 0);
   EXPECT_EQ(hubs_uav, 0);
 }

@@ -20,7 +20,8 @@ const std::vector<cv::Mat>& frames(int width, int height) {
   if (v.empty()) {
     std::mt19937_64 rng(99);
     const Intrinsics k = Intrinsics::from_hfov(width, height, 60.0);
-    for (int i = 0; i < 16; ++i) v.push_back(test::render(random_view(rng, k)).grey);
+    for (int i = 0; i < 16; ++i)
+      v.push_back(test::render(random_view(rng, k)).grey);
   }
   return v;
 }
@@ -37,6 +38,10 @@ void BM_DetectFromScratch(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DetectFromScratch)->Args({480, 270})->Args({960, 540})->Args({1920, 1080})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectFromScratch)
+    ->Args({480, 270})
+    ->Args({960, 540})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -32,8 +32,8 @@ void AccuracyTable::print() const {
   std::printf("%-16s %7s %8s %11s %11s\n", "condition", "frames", "found", "median px", "p95 px");
   for (const auto& [name, frames] : frames_) {
     const Row r = row(name);
-    std::printf("%-16s %7d %7.1f%% %11.2f %11.2f\n", name.c_str(), frames, 100.0 * r.rate(), r.median,
-                r.p95);
+    std::printf("%-16s %7d %7.1f%% %11.2f %11.2f\n", name.c_str(), frames, 100.0 * r.rate(),
+                r.median, r.p95);
   }
 }
 

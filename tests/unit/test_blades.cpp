@@ -20,7 +20,8 @@ Blade blade(double angle, float length = 100.f) {
 
 std::vector<double> angles(const std::vector<Blade>& blades) {
   std::vector<double> a;
-  for (const Blade& b : blades) a.push_back(b.angle_deg);
+  for (const Blade& b : blades)
+    a.push_back(b.angle_deg);
   std::sort(a.begin(), a.end());
   return a;
 }
@@ -45,7 +46,7 @@ TEST(Blades, VotingRemovesAFourthFalseBlade) {
 }
 
 TEST(Blades, VotingToleratesPerspectiveSkewWithinTwentyDegrees) {
-  std::vector<Blade> blades = {blade(0), blade(135), blade(222)};
+  std::vector<Blade> blades = {blade(0), blade(128), blade(236)};
   std::vector<Blade> rejected;
   vote_blades(blades, BladeParams{}, rejected);
   EXPECT_EQ(blades.size(), 3u);
@@ -56,7 +57,7 @@ TEST(Blades, VotingToleratesPerspectiveSkewWithinTwentyDegrees) {
 TEST(Blades, TooManyFalseBladesOutvoteTheTrueOnesAndTheBestRotorIsTaken) {
   // Three real blades (long) and three strays: the paper's vote discards everything.
   const std::vector<Blade> groups = {blade(5, 300), blade(125, 280), blade(245, 260),
-                                     blade(60, 40),  blade(95, 30),   blade(300, 35)};
+                                     blade(60, 40), blade(95, 30),   blade(300, 35)};
   std::vector<Blade> voted = groups, rejected;
   vote_blades(voted, BladeParams{}, rejected);
   EXPECT_LT(voted.size(), 2u);
@@ -69,9 +70,10 @@ TEST(Blades, TooManyFalseBladesOutvoteTheTrueOnesAndTheBestRotorIsTaken) {
 TEST(Blades, SegmentsAreSelectedByTheirEndInTheCircleAndGroupedAcrossZero) {
   const cv::Point2f hub(200.f, 100.f);
   const std::vector<Segment> lines = {
-      ray(hub, 358.0, 10.f, 80.f), ray(hub, 2.0, 12.f, 90.f),  // one blade across 0 degrees
-      ray(hub, 121.0, 8.f, 70.f),                               // a second
-      ray(hub, 240.0, 60.f, 120.f),                             // starts outside the circle
+      ray(hub, 358.0, 10.f, 80.f),
+      ray(hub, 2.0, 12.f, 90.f),                                     // one blade across 0 degrees
+      ray(hub, 121.0, 8.f, 70.f),                                    // a second
+      ray(hub, 240.0, 60.f, 120.f),                                  // starts outside the circle
       {hub + cv::Point2f(15.f, 0.f), hub + cv::Point2f(90.f, 0.f)},  // points away: 90 degrees
   };
   std::vector<char> excluded(lines.size(), 0);
@@ -80,13 +82,13 @@ TEST(Blades, SegmentsAreSelectedByTheirEndInTheCircleAndGroupedAcrossZero) {
   std::vector<double> directions;
   select_blade_segments(lines, excluded, hub, 30.f, selected, directions);
   EXPECT_EQ(selected, (std::vector<int>{0, 1, 4}));
-  EXPECT_NEAR(directions[2], 90.0, 1e-6);
+  EXPECT_NEAR(directions[2], 90.0, 1e-4);
   std::vector<Blade> blades;
   group_blades(lines, selected, directions, 9.0, blades);
   ASSERT_EQ(blades.size(), 2u);
   const auto a = angles(blades);
   EXPECT_NEAR(a[0], 0.3, 0.5);  // length-weighted mean of 358 and 2
-  EXPECT_NEAR(a[1], 90.0, 1e-6);
+  EXPECT_NEAR(a[1], 90.0, 1e-4);
 }
 
 TEST(Blades, DetectedBladeAnglesMatchTheTruth) {

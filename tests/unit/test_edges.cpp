@@ -12,7 +12,8 @@ using turbinenav::test::render;
 namespace {
 
 bool edge_near(const cv::Mat& edges, int row, double x, double tolerance) {
-  for (int c = static_cast<int>(std::floor(x - tolerance)); c <= static_cast<int>(std::ceil(x + tolerance)); ++c)
+  for (int c = static_cast<int>(std::floor(x - tolerance));
+       c <= static_cast<int>(std::ceil(x + tolerance)); ++c)
     if (c >= 0 && c < edges.cols && edges.at<uchar>(row, c)) return true;
   return false;
 }

@@ -22,7 +22,8 @@ TEST(Grey, LumaPlanesAreWrappedWithoutCopy) {
   const int w = 37, h = 21;
   const size_t stride = 48;
   std::vector<std::uint8_t> plane(stride * h);
-  for (size_t i = 0; i < plane.size(); ++i) plane[i] = static_cast<std::uint8_t>(i * 7);
+  for (size_t i = 0; i < plane.size(); ++i)
+    plane[i] = static_cast<std::uint8_t>(i * 7);
   cv::Mat scratch;
   for (PixelFormat f : {PixelFormat::kGray8, PixelFormat::kI420, PixelFormat::kNV12}) {
     const cv::Mat g = grey_view(f, w, h, plane.data(), stride, scratch);
@@ -42,9 +43,12 @@ TEST(Grey, PackedColourIsConvertedOnceIntoReusedScratch) {
     int code;
   };
   const Case cases[] = {
-      {PixelFormat::kBGR, CV_8UC3, cv::COLOR_BGR2GRAY},   {PixelFormat::kRGB, CV_8UC3, cv::COLOR_RGB2GRAY},
-      {PixelFormat::kBGRx, CV_8UC4, cv::COLOR_BGRA2GRAY}, {PixelFormat::kRGBx, CV_8UC4, cv::COLOR_RGBA2GRAY},
-      {PixelFormat::kBGRA, CV_8UC4, cv::COLOR_BGRA2GRAY}, {PixelFormat::kRGBA, CV_8UC4, cv::COLOR_RGBA2GRAY},
+      {PixelFormat::kBGR, CV_8UC3, cv::COLOR_BGR2GRAY},
+      {PixelFormat::kRGB, CV_8UC3, cv::COLOR_RGB2GRAY},
+      {PixelFormat::kBGRx, CV_8UC4, cv::COLOR_BGRA2GRAY},
+      {PixelFormat::kRGBx, CV_8UC4, cv::COLOR_RGBA2GRAY},
+      {PixelFormat::kBGRA, CV_8UC4, cv::COLOR_BGRA2GRAY},
+      {PixelFormat::kRGBA, CV_8UC4, cv::COLOR_RGBA2GRAY},
   };
   for (const Case& c : cases) {
     const cv::Mat img = random_image(33, 17, c.type, 5);

@@ -21,7 +21,7 @@ const Detection& detect(const test::Rendered& r) {
 
 TEST(HardCases, HorizonThroughTheHub) {
   // A flat sea horizon at the camera's height: level camera at hub height.
-  SceneSpec s = easy_view(45.0, 15.0, 75.0);
+  SceneSpec s = easy_view(45.0, 15.0, 20.0);
   s.world.terrain = Terrain::kSea;
   s.pose = pose_facing_hub(s.turbine, 45.0, 15.0, 0.0, 0.0, 0.0, 0.0);
   const auto r = render(s);
@@ -44,7 +44,7 @@ TEST(HardCases, LandingGearIsAFourthFalseBlade) {
 TEST(HardCases, HubShadowSplitsOrHidesATowerEdge) {
   // Sun high behind the nacelle and to the side: its shadow falls down the tower.
   for (double sun_az : {150.0, 210.0}) {
-    SceneSpec s = easy_view(28.0, 5.0, 30.0);
+    SceneSpec s = easy_view(32.0, 5.0, 30.0);
     s.world.sun_azimuth_deg = sun_az;
     s.world.sun_elevation_deg = 60.0;
     const auto r = render(s);
@@ -63,8 +63,8 @@ TEST(HardCases, AnotherTurbinesTowerInTheFrame) {
   const Detection& d = detect(r);
   ASSERT_LT(hub_error(d, r.truth), 3.0) << to_string(d.failure);
   const int row = 230;
-  EXPECT_NEAR(d.tower()->axis_x_at(row), 0.5 * (r.truth.tower_left_x[row] + r.truth.tower_right_x[row]),
-              2.0);
+  EXPECT_NEAR(d.tower()->axis_x_at(row),
+              0.5 * (r.truth.tower_left_x[row] + r.truth.tower_right_x[row]), 2.0);
 }
 
 TEST(HardCases, OvercastLowContrast) {

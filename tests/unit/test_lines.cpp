@@ -19,9 +19,9 @@ TEST(Lines, HoughRecoversADrawnLine) {
   std::vector<Segment> out;
   lines.detect(img, LineParams{}, out);
   ASSERT_FALSE(out.empty());
-  const Segment& s = *std::max_element(out.begin(), out.end(), [](const Segment& a, const Segment& b) {
-    return a.length() < b.length();
-  });
+  const Segment& s =
+      *std::max_element(out.begin(), out.end(),
+                        [](const Segment& a, const Segment& b) { return a.length() < b.length(); });
   EXPECT_GT(s.length(), 0.8 * std::hypot(350.0, 160.0));
   EXPECT_LT(distance_to_line(s, {50.f, 40.f}), 1.5);
   EXPECT_LT(distance_to_line(s, {400.f, 200.f}), 1.5);

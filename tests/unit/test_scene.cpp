@@ -18,8 +18,7 @@ namespace {
 double halfway_crossing(const cv::Mat& grey, int row, double guess, int reach) {
   const uchar* p = grey.ptr<uchar>(row);
   const int g = static_cast<int>(std::lround(guess));
-  const double outside = p[g - reach], inside = p[g + reach];
-  const double level = 0.5 * (outside + inside);
+  const double level = 0.5 * (p[g - reach] + p[g + reach]);
   for (int x = g - reach; x < g + reach; ++x) {
     const double a = p[x] - level, b = p[x + 1] - level;
     if (a == 0.0) return x;
@@ -87,18 +86,20 @@ TEST(Scene, TowerOutlineInTheTruthMatchesTheDrawnEdgesToSubPixel) {
   const auto r = render(s);
   int checked = 0;
   double worst = 0.0;
-  for (int row = 150; row < 260; row += 7) {
+  for (int row = 171; row < 260; row += 7) {  // below the nacelle's shadow
     const double left = r.truth.tower_left_x[row];
     const double right = r.truth.tower_right_x[row];
     ASSERT_FALSE(std::isnan(left));
     const double l = halfway_crossing(r.grey, row, left, 3);
-    const double rr = halfway_crossing(r.grey, row, right, -3);
+    const double rr = halfway_crossing(r.grey, row, right, 3);
     if (std::isnan(l) || std::isnan(rr)) continue;
     worst = std::max({worst, std::abs(l - left), std::abs(rr - right)});
+    if (getenv("VERBOSE"))
+      printf("row %d left %.2f vs %.2f right %.2f vs %.2f\n", row, l, left, rr, right);
     ++checked;
   }
   EXPECT_GE(checked, 10);
-  EXPECT_LT(worst, 0.35);
+  EXPECT_LT(worst, 0.3);  // mostly the 8-bit quantisation of the crossing
 }
 
 TEST(Scene, NothingInViewWhenLookingAway) {
@@ -157,5 +158,6 @@ TEST(Scene, ApproachSequenceClosesInOnTheAxis) {
   EXPECT_NEAR(last.distance_tower_m, 30.0, 1.0);
   EXPECT_GT(first.yaw_deg, 30.0);
   EXPECT_NEAR(last.yaw_deg, 0.0, 1.0);
-  for (const auto& s : seq) EXPECT_TRUE(compute_ground_truth(s).hub_in_view);
+  for (const auto& s : seq)
+    EXPECT_TRUE(compute_ground_truth(s).hub_in_view);
 }

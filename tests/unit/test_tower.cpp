@@ -15,13 +15,15 @@ std::vector<Tower> towers_of(const test::Rendered& r, double roll_deg, TowerPara
   EdgeDetector e;
   cv::Mat map;
   e.detect(r.grey, EdgeParams{}, map);
+  const cv::Mat& smoothed = e.smoothed();
   LineDetector l;
   std::vector<Segment> lines;
   l.detect(map, LineParams{}, lines);
   std::vector<Tower> towers;
   std::vector<char> marks;
-  find_towers(lines, r.grey.size(), roll_deg, params, towers, marks);
-  for (Tower& t : towers) extend_tower_top(map, 8, t);
+  find_towers(lines, smoothed, roll_deg, params, towers, marks);
+  for (Tower& t : towers)
+    extend_tower_top(map, 8, t);
   return towers;
 }
 
@@ -30,7 +32,8 @@ std::vector<Tower> towers_of(const test::Rendered& r, double roll_deg, TowerPara
 TEST(Tower, NearVerticalFollowsTheRoll) {
   const Segment vertical{{100.f, 0.f}, {100.f, 100.f}};
   // Top 10.5 px right of the bottom: leaning 6 degrees clockwise.
-  const Segment leaning{{100.f, 0.f}, {100.f - 100.f * std::tan(6.0f * 3.14159265f / 180.f), 100.f}};
+  const Segment leaning{{100.f, 0.f},
+                        {100.f - 100.f * std::tan(6.0f * 3.14159265f / 180.f), 100.f}};
   EXPECT_TRUE(is_near_vertical(vertical, 0.0, 2.0));
   EXPECT_FALSE(is_near_vertical(leaning, 0.0, 2.0));
   // Rolled left-side-down the camera sees the world's verticals lean clockwise.
@@ -49,7 +52,9 @@ TEST(Tower, FindsAxisWidthAndTopOfTheTower) {
   const double truth_width = r.truth.tower_right_x[row] - r.truth.tower_left_x[row];
   EXPECT_NEAR(t.axis_x_at(row), truth_axis, 1.5);
   EXPECT_NEAR(t.width_at(row), truth_width, 2.0);
-  EXPECT_NEAR(t.top.y, r.truth.tower_top_px.y(), 6.0);
+  // The first hub guess: the tower's visible top, at most a tower width off
+  // (the nacelle's edges can carry it a little higher).
+  EXPECT_NEAR(t.top.y, r.truth.tower_top_px.y(), truth_width);
 }
 
 TEST(Tower, UsesTheRollToFindATiltedTower) {

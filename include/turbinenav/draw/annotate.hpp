@@ -10,6 +10,7 @@ namespace turbinenav {
 
 // Tower lines blue, blades green (voted-out ones red), intersections yellow,
 // search circle cyan, hub red. With `truth`, the true hub is a magenta ring.
-void annotate_detection(cv::Mat& bgr, const Detection& detection, const GroundTruth* truth = nullptr);
+void annotate_detection(cv::Mat& bgr, const Detection& detection,
+                        const GroundTruth* truth = nullptr);
 
 }  // namespace turbinenav

@@ -64,7 +64,11 @@ class Camera {
 };
 
 constexpr double kPi = 3.14159265358979323846;
-inline double deg2rad(double d) { return d * kPi / 180.0; }
-inline double rad2deg(double r) { return r * 180.0 / kPi; }
+inline double deg2rad(double d) {
+  return d * kPi / 180.0;
+}
+inline double rad2deg(double r) {
+  return r * 180.0 / kPi;
+}
 
 }  // namespace turbinenav

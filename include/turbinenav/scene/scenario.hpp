@@ -20,13 +20,12 @@ Pose pose_facing_hub(const TurbineSpec& turbine, double distance_m, double yaw_d
 struct ViewRanges {
   double min_distance = 15.0, max_distance = 80.0;
   double max_yaw_deg = 45.0;
-  double max_height_m = 8.0;    // camera above/below the rotor centre ...
-  double max_elevation_deg = 8.0;  // ... and at most this angle
   // Where the hub is put in the frame (fractions of width and height): around
   // the centre, where the guidance keeps it, a little high so the tower shows.
   double hub_x_min = 0.15, hub_x_max = 0.85;
   double hub_y_min = 0.2, hub_y_max = 0.6;
-  double max_roll_deg = 3.0;
+  double max_pitch_deg = 2.0;  // residual of the gimbal
+  double max_roll_deg = 3.0;   // residual of the gimbal
   double uav_parts_chance = 0.25;
   int max_other_turbines = 3;
 };

@@ -26,10 +26,10 @@ struct TurbineSpec {
   double blade_root_chord = 2.2;  // chord where the blade leaves the spinner
   double blade_max_chord = 3.4;   // at about a quarter of the span
   double blade_tip_chord = 0.5;
-  double blade_pitch_deg = 8.0;    // chord rotation about the span axis
-  double rotor_phase_deg = 0.0;    // blade 1 angle in the rotor plane, from up, clockwise from front
-  double albedo = 0.86;            // white paint
-  bool has_blades = true;          // false: a tower with nacelle only (e.g. under construction)
+  double blade_pitch_deg = 8.0;  // chord rotation about the span axis
+  double rotor_phase_deg = 0.0;  // blade 1 angle in the rotor plane, from up, clockwise from front
+  double albedo = 0.86;          // white paint
+  bool has_blades = true;        // false: a tower with nacelle only (e.g. under construction)
 
   // Rotor centre in the world: on the nacelle's centre line, Δp in front of the tower axis.
   Eigen::Vector3d rotor_centre() const;
@@ -47,18 +47,18 @@ struct WorldSpec {
   Terrain terrain = Terrain::kHills;
   double sun_azimuth_deg = 135.0;  // compass
   double sun_elevation_deg = 35.0;
-  double cloud_cover = 0.4;                  // 0..1, for kCloudy
-  std::vector<TurbineSpec> other_turbines;   // drawn like the main one, hazed by distance
-  double haze_distance = 2500.0;             // m for 63 % fade to the horizon colour
-  std::uint64_t texture_seed = 7;            // clouds, terrain
+  double cloud_cover = 0.4;                 // 0..1, for kCloudy
+  std::vector<TurbineSpec> other_turbines;  // drawn like the main one, hazed by distance
+  double haze_distance = 2500.0;            // m for 63 % fade to the horizon colour
+  std::uint64_t texture_seed = 7;           // clouds, terrain
 };
 
 struct UavParts {
-  bool landing_gear = false;      // legs rising from the bottom corners
-  bool propeller_guard = false;   // an arc across a top corner
-  double gear_spread = 0.0;       // -1..1, moves the legs in and out
-  double gear_reach = 0.5;        // 0..1, how far up the frame the legs reach
-  double guard_side = 1.0;        // +1 right corner, -1 left corner
+  bool landing_gear = false;     // legs rising from the bottom corners
+  bool propeller_guard = false;  // an arc across a top corner
+  double gear_spread = 0.0;      // -1..1, moves the legs in and out
+  double gear_reach = 0.5;       // 0..1, how far up the frame the legs reach
+  double guard_side = 1.0;       // +1 right corner, -1 left corner
 };
 
 struct SensorSpec {
@@ -83,21 +83,21 @@ struct SceneSpec {
 
 // Truth about the main turbine in the rendered frame. Unknown values are NaN.
 struct GroundTruth {
-  Eigen::Vector2d hub_px{NAN, NAN};        // rotor centre
-  Eigen::Vector2d tower_top_px{NAN, NAN};  // tower axis at the tower's top
+  Eigen::Vector2d hub_px{NAN, NAN};         // rotor centre
+  Eigen::Vector2d tower_top_px{NAN, NAN};   // tower axis at the tower's top
   Eigen::Vector2d tower_base_px{NAN, NAN};  // tower axis at the ground (may be far off-image)
   // Tower silhouette columns for each image row (NaN where the tower is not on that row).
   std::vector<float> tower_left_x;
   std::vector<float> tower_right_x;
   double blade_angles_deg[3] = {NAN, NAN, NAN};  // image, from up, clockwise, [0, 360)
-  double distance_tower_m = NAN;  // horizontal camera -> tower axis
-  double distance_hub_m = NAN;    // camera -> rotor centre, 3D
-  double yaw_deg = NAN;           // DESIGN.md sign: > 0 means move right to reach the axis
+  double distance_tower_m = NAN;                 // horizontal camera -> tower axis
+  double distance_hub_m = NAN;                   // camera -> rotor centre, 3D
+  double yaw_deg = NAN;  // DESIGN.md sign: > 0 means move right to reach the axis
   double tower_width_at_top_px = NAN;
 
-  bool turbine_in_view = false;  // any part of the main turbine in the frame
-  bool hub_in_view = false;      // rotor centre inside the frame, in front of the camera
-  bool tower_in_view = false;    // some tower rows inside the frame
+  bool turbine_in_view = false;       // any part of the main turbine in the frame
+  bool hub_in_view = false;           // rotor centre inside the frame, in front of the camera
+  bool tower_in_view = false;         // some tower rows inside the frame
   bool tower_reaches_bottom = false;  // the tower leaves the frame through its bottom edge
 
   // Tower axis x at image row y, by the line through tower_top_px and tower_base_px.

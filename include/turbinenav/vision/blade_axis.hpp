@@ -10,19 +10,20 @@
 namespace turbinenav {
 
 struct BladeAxisParams {
-  double first_station_widths = 1.4;  // stations from this far out from the hub ...
+  double first_station_widths = 1.1;  // stations from this far out from the hub ...
   double last_station_widths = 4.0;   // ... to this far, in tower widths
   int stations = 14;
-  double half_span_widths = 1.3;      // profile half-length across the blade
-  double min_edge_contrast = 2.5;     // grey levels per pixel a blade edge must reach
-  double max_residual_px = 1.5;       // stations farther from the fitted axis are dropped
+  double half_span_widths = 1.3;   // profile half-length across the blade
+  double min_edge_contrast = 2.5;  // grey levels per pixel a blade edge must reach
+  double max_residual_px = 1.5;    // stations farther from the fitted axis are dropped
   int min_stations = 4;
+  double max_turn_deg = 8.0;  // largest angle between the fit and the blade's direction
 };
 
 struct BladeAxis {
   cv::Point2d point;      // on the axis
   cv::Point2d direction;  // unit, away from the hub
-  int stations = 0;       // profiles that found both edges and fit the line
+  int stations = 14;      // profiles that found both edges and fit the line
   double rms_px = 0.0;
   double chord_px = 0.0;  // mean distance between the edges
 };

@@ -14,11 +14,12 @@ namespace turbinenav {
 
 struct ConvergenceParams {
   bool enabled = true;
-  double above_widths = 10.0;  // search from this many tower widths above the tower's top ...
-  double below_widths = 1.5;   // ... to this many below it
-  double side_widths = 3.0;    // and this far either side of the tower's axis
+  double above_widths = 10.0;   // search from this many tower widths above the tower's top ...
+  double below_widths = 1.5;    // ... to this many below it
+  double side_widths = 3.0;     // and this far either side of the tower's axis
   double min_angle_deg = 20.0;  // crossings of nearly parallel lines are too uncertain
-  double min_support_frac = 0.25;  // support needed, as a fraction of the image height squared... of length
+  double min_support_frac =
+      0.25;  // support needed (crossing weights are in px of segment length), of the height
 };
 
 // Weighted mean of the densest cluster of crossings of non-excluded lines in

@@ -25,10 +25,10 @@ struct DetectorParams {
   BladeParams blades;
   HubParams hub;
   BladeAxisParams axes;
-  bool refine_with_axes = true;  // sub-pixel blade axes for the final hub
+  bool refine_with_axes = true;        // sub-pixel blade axes for the final hub
   double axes_max_shift_widths = 2.0;  // larger moves than this from the line estimate are refused
   double axes_tower_clearance_deg = 15.0;  // blades this close to pointing down are not fitted
-  int max_tower_candidates = 3;  // tried in order until one yields a hub
+  int max_tower_candidates = 3;            // tried in order until one yields a hub
   int min_blades = 2;
   double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
   double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
@@ -49,9 +49,9 @@ struct Detection {
   std::vector<Tower> towers;   // candidates, best first
   int tower_index = -1;        // the candidate the result below belongs to
   cv::Point2f hub_guess{NAN, NAN};
-  float scale_px = NAN;        // tower width at the top used to scale the searches
+  float scale_px = NAN;  // tower width at the top used to scale the searches
   float search_radius = NAN;
-  std::vector<Blade> blades;   // after voting
+  std::vector<Blade> blades;  // after voting
   std::vector<Blade> rejected_blades;
   HubIntersections intersections;
   std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub

@@ -7,9 +7,9 @@
 namespace turbinenav {
 
 struct EdgeParams {
-  double blur_sigma = 1.0;        // Gaussian pre-smoothing (px); 0 = none
-  bool auto_thresholds = true;    // pick `high` from the gradient noise floor
-  double low = 20.0;              // hysteresis thresholds, Sobel L1 units (used when not auto)
+  double blur_sigma = 1.0;      // Gaussian pre-smoothing (px); 0 = none
+  bool auto_thresholds = true;  // pick `high` from the gradient noise floor
+  double low = 20.0;            // hysteresis thresholds, Sobel L1 units (used when not auto)
   double high = 50.0;
   double auto_noise_factor = 6.0;  // auto high = factor x median gradient ...
   double auto_min_high = 28.0;     // ... but never below this

@@ -16,7 +16,7 @@ struct Segment {
   float bottom_y() const { return std::max(a.y, b.y); }
 };
 
-double wrap_deg(double deg);                        // -> [0, 360)
+double wrap_deg(double deg);  // -> [0, 360)
 double direction_deg(cv::Point2f from, cv::Point2f to);
 double undirected_deg(const Segment& s);            // [0, 180), 0 = vertical
 double angle_between_deg(double a, double b);       // smallest difference, [0, 180]
