@@ -63,6 +63,16 @@ TurbineSpec random_turbine(std::mt19937_64& rng) {
   return t;
 }
 
+UavParts random_uav_parts(std::mt19937_64& rng) {
+  UavParts parts;
+  parts.landing_gear = chance(rng, 0.7);
+  parts.propeller_guard = !parts.landing_gear || chance(rng, 0.4);
+  parts.gear_spread = uniform(rng, -1.0, 1.0);
+  parts.gear_reach = uniform(rng, 0.2, 0.8);
+  parts.guard_side = chance(rng, 0.5) ? 1.0 : -1.0;
+  return parts;
+}
+
 void randomise_world(std::mt19937_64& rng, SceneSpec& spec) {
   WorldSpec& w = spec.world;
   const double r = uniform(rng, 0.0, 1.0);
@@ -113,13 +123,7 @@ SceneSpec random_view(std::mt19937_64& rng, const Intrinsics& k, const ViewRange
     o.rotor_phase_deg = uniform(rng, 0.0, 360.0);
     spec.world.other_turbines.push_back(o);
   }
-  if (chance(rng, ranges.uav_parts_chance)) {
-    spec.uav.landing_gear = chance(rng, 0.7);
-    spec.uav.propeller_guard = !spec.uav.landing_gear || chance(rng, 0.4);
-    spec.uav.gear_spread = uniform(rng, -1.0, 1.0);
-    spec.uav.gear_reach = uniform(rng, 0.2, 0.8);
-    spec.uav.guard_side = chance(rng, 0.5) ? 1.0 : -1.0;
-  }
+  if (chance(rng, ranges.uav_parts_chance)) spec.uav = random_uav_parts(rng);
   return spec;
 }
 
@@ -132,13 +136,7 @@ SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_
   spec.pose.heading_deg = uniform(rng, 0.0, 360.0);
   spec.pose.pitch_deg = uniform(rng, -12.0, 12.0);
   spec.pose.roll_deg = uniform(rng, -3.0, 3.0);
-  if (uav_parts) {
-    spec.uav.landing_gear = chance(rng, 0.7);
-    spec.uav.propeller_guard = !spec.uav.landing_gear || chance(rng, 0.5);
-    spec.uav.gear_spread = uniform(rng, -1.0, 1.0);
-    spec.uav.gear_reach = uniform(rng, 0.2, 0.8);
-    spec.uav.guard_side = chance(rng, 0.5) ? 1.0 : -1.0;
-  }
+  if (uav_parts) spec.uav = random_uav_parts(rng);
   return spec;
 }
 

@@ -32,6 +32,8 @@ struct ViewRanges {
 
 // A turbine of random but plausible proportions.
 TurbineSpec random_turbine(std::mt19937_64& rng);
+// Landing gear and/or a propeller guard in random places.
+UavParts random_uav_parts(std::mt19937_64& rng);
 // Random sky, terrain, sun, and sensor.
 void randomise_world(std::mt19937_64& rng, SceneSpec& spec);
 // A varied view of a random turbine, the rotor centre in the frame.
