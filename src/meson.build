@@ -21,6 +21,10 @@ core_sources = files(
   'vision/lines.cpp',
   'vision/tower.cpp',
   'draw/annotate.cpp',
+  'estimation/estimator.cpp',
+  'estimation/range.cpp',
+  'estimation/tower_edges.cpp',
+  'estimation/yaw.cpp',
 )
 
 core_deps = [opencv_dep, eigen_dep]

@@ -18,6 +18,7 @@ unit_tests = {
   'blades' : 'unit/test_blades.cpp',
   'hub' : 'unit/test_hub.cpp',
   'hard-cases' : 'unit/test_hard_cases.cpp',
+  'estimation' : 'unit/test_estimation.cpp',
 }
 foreach name, source : unit_tests
   exe = executable('test-' + name, source, dependencies : [support_dep])

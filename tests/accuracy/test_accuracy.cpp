@@ -2,12 +2,14 @@
 // Prints detection rate and hub error by condition; thresholds only tighten.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
 
 #include "accuracy_table.hpp"
 #include "rendered.hpp"
+#include "turbinenav/estimation/estimator.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::AccuracyTable;
@@ -53,6 +55,51 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   const auto all = table.row("all");
   EXPECT_GE(all.rate(), 0.90);
   EXPECT_LE(all.median, 3.0);
+}
+
+TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  std::mt19937_64 rng(4242);
+  Detector detector;
+  std::vector<double> range_errors, yaw_errors;
+  int frames = 0, signs = 0, signs_right = 0;
+  while (frames < 200) {
+    const SceneSpec spec = random_view(rng, k);
+    const auto r = render(spec);
+    if (!r.truth.hub_in_view) continue;
+    ++frames;
+    const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
+    const FrameEstimate e =
+        estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
+                       spec.pose.pitch_deg, k, test::model_of(spec.turbine));
+    if (e.range.ok())
+      range_errors.push_back(100.0 * std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0));
+    if (e.yaw.ok()) {
+      yaw_errors.push_back(std::abs(e.yaw.yaw_deg - r.truth.yaw_deg));
+      if (std::abs(r.truth.yaw_deg) > 5.0) {
+        ++signs;
+        signs_right += (e.yaw.yaw_deg > 0) == (r.truth.yaw_deg > 0);
+      }
+    }
+  }
+  ASSERT_FALSE(range_errors.empty());
+  ASSERT_FALSE(yaw_errors.empty());
+  std::sort(range_errors.begin(), range_errors.end());
+  std::sort(yaw_errors.begin(), yaw_errors.end());
+  const double range_median = range_errors[range_errors.size() / 2];
+  const double yaw_median = yaw_errors[yaw_errors.size() / 2];
+  std::printf("distance measured on %zu of %d frames: median error %.2f %%, p90 %.1f %%\n",
+              range_errors.size(), frames, range_median,
+              range_errors[range_errors.size() * 9 / 10]);
+  std::printf(
+      "yaw measured on %zu of %d frames: median error %.2f deg, p90 %.1f deg; sign right %d of %d "
+      "(|yaw| > 5)\n",
+      yaw_errors.size(), frames, yaw_median, yaw_errors[yaw_errors.size() * 9 / 10], signs_right,
+      signs);
+  // Today's level, as a guard; issue 3's targets are 5 % and 3 degrees.
+  EXPECT_LE(range_median, 8.0);
+  EXPECT_LE(yaw_median, 6.0);
+  EXPECT_GE(signs_right, 0.85 * signs);
 }
 
 TEST(Accuracy, NoHubWithoutATurbine) {

@@ -1,0 +1,35 @@
+// Distance to the tower's axis from its width in the image (the paper's eq. 2),
+// with the tower's taper, the camera's pitch and the off-axis magnification
+// taken into account.
+//
+// A vertical cylinder of diameter D whose axis a row's viewing ray meets at
+// horizontal range d is f D / (Z cos phi) pixels wide, Z = d g(y) being that
+// point's depth and phi its horizontal angle off the optical axis; g and the
+// point's height per metre of range, h(y), follow from the ray alone. Down the
+// tower D grows by the taper k per metre, so on every row
+//   f D_top / d = w(y) g(y) cos(phi) - f k (h(y_top) - h(y)),
+// and the mean over the measured rows gives d.
+#pragma once
+
+#include <cmath>
+
+#include "turbinenav/estimation/tower_edges.hpp"
+#include "turbinenav/estimation/turbine_model.hpp"
+#include "turbinenav/scene/camera.hpp"
+
+namespace turbinenav {
+
+struct RangeEstimate {
+  double distance_m = NAN;
+  double sigma_m = NAN;             // from the edges' fit residuals
+  double width_at_top_px = NAN;     // the width the tower would have at its top row
+  const char* reason = "no-edges";  // "ok" when measured
+  bool ok() const { return std::isfinite(distance_m); }
+};
+
+// `pitch_deg`: the camera's pitch, up positive (a gimbal's residual, or the
+// vehicle's attitude for a fixed camera).
+RangeEstimate range_from_tower(const TowerEdges& edges, double top_y, double pitch_deg,
+                               const Intrinsics& camera, const TurbineModel& turbine);
+
+}  // namespace turbinenav

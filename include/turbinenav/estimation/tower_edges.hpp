@@ -1,0 +1,47 @@
+// The tower's two edges to sub-pixel precision: on every few rows the grey
+// gradient's peak near each Hough edge, then a robust straight line through
+// those peaks (a vertical cylinder's outline is straight in the image).
+#pragma once
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "turbinenav/vision/tower.hpp"
+
+namespace turbinenav {
+
+struct TowerEdgeParams {
+  int max_rows = 60;           // profiles per edge
+  double search_px = 3.0;      // around the Hough edge
+  double min_gradient = 3.0;   // grey levels per pixel at the peak
+  double top_margin_px = 3.0;  // rows below the tower's top left out (the nacelle's shadow)
+  int min_points = 8;
+};
+
+// x = a + b y, fitted to `points` edge peaks with residual `rms_px`.
+struct EdgeLine {
+  double a = NAN, b = NAN;
+  int points = 0;
+  double rms_px = NAN;
+  double x_at(double y) const { return a + b * y; }
+  bool ok() const { return std::isfinite(a); }
+  // Standard error of x on the line near the middle of its points.
+  double sigma_px() const {
+    return points > 0 ? rms_px / std::sqrt(static_cast<double>(points)) : NAN;
+  }
+};
+
+struct TowerEdges {
+  EdgeLine left, right;
+  double y_from = NAN, y_to = NAN;  // rows the fit used
+  bool ok() const { return left.ok() && right.ok(); }
+  double width_at(double y) const { return right.x_at(y) - left.x_at(y); }
+  double axis_at(double y) const { return 0.5 * (left.x_at(y) + right.x_at(y)); }
+};
+
+// `smoothed` is the grey image the detector smoothed (CV_8UC1).
+bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
+                     TowerEdges& edges);
+
+}  // namespace turbinenav

@@ -1,0 +1,18 @@
+// What the operator knows of the turbine being inspected (from its data
+// sheet): the numbers the estimators turn pixels into metres with.
+#pragma once
+
+namespace turbinenav {
+
+struct TurbineModel {
+  double tower_top_diameter = 2.6;   // m
+  double tower_base_diameter = 4.2;  // m
+  double tower_height = 80.0;        // ground to tower top, m
+  double hub_offset = 5.5;     // tower axis -> rotor centre, horizontally (the paper's Δp), m
+  double blade_length = 40.0;  // rotor centre -> blade tip, m
+
+  // Diameter growth per metre down from the top.
+  double taper() const { return (tower_base_diameter - tower_top_diameter) / tower_height; }
+};
+
+}  // namespace turbinenav

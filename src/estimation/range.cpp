@@ -1,0 +1,58 @@
+#include "turbinenav/estimation/range.hpp"
+
+#include <algorithm>
+
+namespace turbinenav {
+
+namespace {
+
+// A row's viewing ray through the tower axis, in a level frame.
+struct Ray {
+  double g;  // depth of the point per metre of horizontal range
+  double h;  // its height per metre of horizontal range
+  double cos_phi;
+};
+
+Ray ray_through(double x, double y, double pitch, const Intrinsics& k) {
+  const double xp = (x - k.cx) / k.fx, yp = (y - k.cy) / k.fy;
+  const double forward = yp * std::sin(pitch) + std::cos(pitch);
+  const double up = std::sin(pitch) - yp * std::cos(pitch);
+  const double horizontal = std::hypot(xp, forward);
+  return {1.0 / horizontal, up / horizontal, forward / horizontal};
+}
+
+}  // namespace
+
+RangeEstimate range_from_tower(const TowerEdges& edges, double top_y, double pitch_deg,
+                               const Intrinsics& camera, const TurbineModel& turbine) {
+  RangeEstimate r;
+  if (!edges.ok()) return r;
+  const double pitch = deg2rad(pitch_deg);
+  const Ray top = ray_through(edges.axis_at(top_y), top_y, pitch, camera);
+  constexpr int kRows = 24;
+  double sum = 0.0;
+  for (int i = 0; i < kRows; ++i) {
+    const double y = edges.y_from + (edges.y_to - edges.y_from) * (i + 0.5) / kRows;
+    const Ray ray = ray_through(edges.axis_at(y), y, pitch, camera);
+    const double v =
+        edges.width_at(y) * ray.g * ray.cos_phi - camera.fx * turbine.taper() * (top.h - ray.h);
+    sum += v;
+  }
+  const double f_d_top_over_d = sum / kRows;  // f D_top / d
+  if (!(f_d_top_over_d > 0.5)) {
+    r.reason = "too-narrow";
+    return r;
+  }
+  r.distance_m = camera.fx * turbine.tower_top_diameter / f_d_top_over_d;
+  r.width_at_top_px = f_d_top_over_d / (top.g * top.cos_phi);
+  // The fit's own scatter understates what rendering, blur and the taper model
+  // leave: a floor of a tenth of a pixel per edge.
+  const double floor = 0.1;
+  const double sigma_w =
+      std::hypot(std::max(edges.left.sigma_px(), floor), std::max(edges.right.sigma_px(), floor));
+  r.sigma_m = r.distance_m * sigma_w / r.width_at_top_px;
+  r.reason = "ok";
+  return r;
+}
+
+}  // namespace turbinenav

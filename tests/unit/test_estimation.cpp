@@ -1,0 +1,153 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "rendered.hpp"
+#include "turbinenav/estimation/estimator.hpp"
+
+using namespace turbinenav;
+using turbinenav::test::easy_view;
+using turbinenav::test::model_of;
+using turbinenav::test::render;
+
+namespace {
+
+struct Measured {
+  test::Rendered frame;
+  FrameEstimate estimate;
+  bool found = false;
+};
+
+Measured measure(const SceneSpec& spec) {
+  static Detector detector;
+  Measured m{render(spec), {}, false};
+  const Detection& d = detector.detect(m.frame.grey, spec.pose.roll_deg);
+  m.found = d.found;
+  m.estimate = estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
+                              spec.pose.pitch_deg, spec.intrinsics, model_of(spec.turbine));
+  return m;
+}
+
+// An edge line through the truth's outline columns over rows [from, to).
+EdgeLine truth_line(const std::vector<float>& columns, int from, int to) {
+  EdgeLine l;
+  double sy = 0, sx = 0, syy = 0, syx = 0;
+  int n = 0;
+  for (int y = from; y < to; ++y) {
+    sy += y, sx += columns[y], syy += 1.0 * y * y, syx += y * columns[y];
+    ++n;
+  }
+  l.b = (n * syx - sy * sx) / (n * syy - sy * sy);
+  l.a = (sx - l.b * sy) / n;
+  l.points = n;
+  l.rms_px = 0.0;
+  return l;
+}
+
+}  // namespace
+
+TEST(Estimation, TowerEdgesAreFittedToSubPixel) {
+  // Overcast: both limbs stand out. (Under a low side sun a shaded limb can
+  // match the ground behind it, and the visible tower is narrower than the true.)
+  SceneSpec s = easy_view(45.0, 10.0, 20.0);
+  s.world.sky = Sky::kOvercast;
+  const Measured m = measure(s);
+  const TowerEdges& e = m.estimate.tower_edges;
+  ASSERT_TRUE(e.ok());
+  for (int row : {180, 230}) {
+    EXPECT_NEAR(e.left.x_at(row), m.frame.truth.tower_left_x[row], 0.3) << row;
+    EXPECT_NEAR(e.right.x_at(row), m.frame.truth.tower_right_x[row], 0.3) << row;
+  }
+}
+
+TEST(Estimation, RangeFromTheTrueOutlineIsExactWithTheTaperModel) {
+  for (double distance : {20.0, 45.0, 80.0}) {
+    const SceneSpec s = easy_view(distance, 25.0);
+    const GroundTruth gt = compute_ground_truth(s);
+    TowerEdges edges;
+    const int from = static_cast<int>(gt.tower_top_px.y()) + 5, to = s.intrinsics.height - 1;
+    edges.left = truth_line(gt.tower_left_x, from, to);
+    edges.right = truth_line(gt.tower_right_x, from, to);
+    edges.y_from = from;
+    edges.y_to = to;
+    const RangeEstimate r = range_from_tower(edges, gt.tower_top_px.y(), s.pose.pitch_deg,
+                                             s.intrinsics, model_of(s.turbine));
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r.distance_m / gt.distance_tower_m, 1.0, 0.004) << distance;
+    // Without the taper (the paper's width at the bottom row) it is far off.
+    const double naive = s.intrinsics.fx * s.turbine.tower_top_diameter / edges.width_at(to);
+    EXPECT_GT(std::abs(naive / gt.distance_tower_m - 1.0), 0.02) << distance;
+  }
+}
+
+TEST(Estimation, RangeAndYawOnOvercastViews) {
+  // Flat light: both of the tower's limbs stand out from the background. From
+  // 40 m out; under 30 m the recognition itself is not yet reliable (README).
+  std::vector<double> range_errors, yaw_errors;
+  int frames = 0;
+  for (double distance : {40.0, 55.0, 70.0}) {
+    for (double yaw : {-30.0, -10.0, 15.0, 35.0}) {
+      SceneSpec s = easy_view(distance, yaw, 10.0 + distance / 5.0);
+      s.world.sky = Sky::kOvercast;
+      const Measured m = measure(s);
+      ++frames;
+      ASSERT_TRUE(m.found) << distance << " " << yaw;
+      const auto& e = m.estimate;
+      const double range_error =
+          e.range.ok() ? std::abs(e.range.distance_m / m.frame.truth.distance_tower_m - 1.0) : 1.0;
+      const double yaw_error = e.yaw.ok() ? std::abs(e.yaw.yaw_deg - m.frame.truth.yaw_deg) : 90.0;
+      range_errors.push_back(range_error);
+      yaw_errors.push_back(yaw_error);
+      if (range_error > 0.05 || yaw_error > 6.0)
+        std::printf("%2.0f m %+3.0f deg: range %.1f %% (%s), yaw %.1f deg (%s)\n", distance, yaw,
+                    100 * range_error, e.range.reason, yaw_error, e.yaw.reason);
+      if (e.yaw.ok()) {
+        EXPECT_GT(e.yaw.sigma_deg, 0.0);
+      }
+    }
+  }
+  auto within = [](const std::vector<double>& v, double limit) {
+    return std::count_if(v.begin(), v.end(), [&](double x) { return x <= limit; });
+  };
+  // What the estimators reach today (issue 3 wants 5 % and 3 degrees medians
+  // over varied views; see the accuracy test): only ever tightened.
+  EXPECT_GE(within(range_errors, 0.05), frames - 2);
+  EXPECT_GE(within(yaw_errors, 6.0), frames - 2);
+  std::sort(range_errors.begin(), range_errors.end());
+  std::sort(yaw_errors.begin(), yaw_errors.end());
+  std::printf("median range error %.1f %%, median yaw error %.1f deg over %d views\n",
+              100 * range_errors[frames / 2], yaw_errors[frames / 2], frames);
+  EXPECT_LT(range_errors[frames / 2], 0.03);
+  EXPECT_LT(yaw_errors[frames / 2], 4.0);
+}
+
+TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {
+  TowerEdges edges;
+  edges.left = {200.0, 0.0, 20, 0.1};
+  edges.right = {220.0, 0.0, 20, 0.1};
+  edges.y_from = 120;
+  edges.y_to = 269;
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  TurbineModel model;
+  // 150 px beside the tower at 50 m would need the hub 18 m off the axis: no rotor does that.
+  const YawEstimate y = relative_yaw({360.f, 100.f}, 1.0, edges, 50.0, 0.5, k, model);
+  EXPECT_FALSE(y.ok());
+  EXPECT_STREQ(y.reason, "out-of-domain");
+  EXPECT_TRUE(std::isnan(y.yaw_deg));
+  const YawEstimate none = relative_yaw({NAN, NAN}, 1.0, edges, 50.0, 0.5, k, model);
+  EXPECT_STREQ(none.reason, "no-hub");
+  const YawEstimate no_range = relative_yaw({215.f, 100.f}, 1.0, edges, NAN, NAN, k, model);
+  EXPECT_STREQ(no_range.reason, "no-distance");
+}
+
+TEST(Estimation, RotorPhaseIsMeasuredFromTheTowersUp) {
+  const Measured m = measure(easy_view(55.0, 0.0, 20.0));
+  ASSERT_TRUE(m.found);
+  ASSERT_EQ(m.estimate.blade_count, 3);
+  // Seen from the front, the image's blade angles are the rotor's: phase 20.
+  // The axes follow the blades' chord midlines, which lean a few degrees off
+  // the pitch axis as the chord widens from the root.
+  EXPECT_NEAR(m.estimate.rotor_phase_deg, 20.0, 5.0);
+}
