@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/draw/annotate.hpp"
+#include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/vision/detector.hpp"
@@ -50,13 +51,21 @@ int main(int argc, char** argv) {
   Detector detector;
   cv::Mat bgr, grey;
   GroundTruth truth;
-  std::vector<double> errors, times;
+  TurbineModel model;  // the data sheet of the rendered turbine
+  model.tower_top_diameter = approach.front().turbine.tower_top_diameter;
+  model.tower_base_diameter = approach.front().turbine.tower_base_diameter;
+  model.tower_height = approach.front().turbine.tower_height;
+  model.hub_offset = approach.front().turbine.hub_offset;
+  model.blade_length = approach.front().turbine.blade_length;
+  std::vector<double> errors, times, range_errors, yaw_errors;
   for (size_t i = 0; i < approach.size(); ++i) {
     const SceneSpec& spec = approach[i];
     renderer.render(spec, bgr, &truth);
     const auto t0 = std::chrono::steady_clock::now();
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
     const Detection& d = detector.detect(grey, spec.pose.roll_deg);
+    const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(),
+                                           spec.pose.roll_deg, spec.pose.pitch_deg, k, model);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times.push_back(ms);
@@ -68,22 +77,28 @@ int main(int argc, char** argv) {
     if (d.found) {
       const double err = std::hypot(d.hub.x - truth.hub_px.x(), d.hub.y - truth.hub_px.y());
       errors.push_back(err);
+      if (e.range.ok())
+        range_errors.push_back(std::abs(e.range.distance_m / truth.distance_tower_m - 1.0));
+      if (e.yaw.ok()) yaw_errors.push_back(std::abs(e.yaw.yaw_deg - truth.yaw_deg));
       std::printf(
-          "frame %3zu  range %5.1f m  yaw %+5.1f deg | hub (%6.1f,%6.1f) truth (%6.1f,%6.1f) "
-          "err %5.2f px | blades %zu | %.2f ms\n",
-          i, truth.distance_tower_m, truth.yaw_deg, d.hub.x, d.hub.y, truth.hub_px.x(),
-          truth.hub_px.y(), err, d.blades.size(), ms);
+          "frame %3zu | truth %5.1f m %+5.1f deg | hub error %5.2f px | range %5.1f m, "
+          "yaw %+6.1f deg (%s) | blades %zu | %.2f ms\n",
+          i, truth.distance_tower_m, truth.yaw_deg, err, e.range.distance_m, e.yaw.yaw_deg,
+          e.yaw.reason, d.blades.size(), ms);
     } else {
-      std::printf("frame %3zu  range %5.1f m  yaw %+5.1f deg | no hub (%s) | %.2f ms\n", i,
+      std::printf("frame %3zu | truth %5.1f m %+5.1f deg | no hub (%s) | %.2f ms\n", i,
                   truth.distance_tower_m, truth.yaw_deg, to_string(d.failure), ms);
     }
   }
-  std::sort(errors.begin(), errors.end());
-  std::sort(times.begin(), times.end());
+  for (auto* v : {&errors, &times, &range_errors, &yaw_errors})
+    std::sort(v->begin(), v->end());
+  auto median = [](const std::vector<double>& v) { return v.empty() ? NAN : v[v.size() / 2]; };
   std::printf(
-      "\nhub found in %zu of %zu frames, median error %.2f px, median %.2f ms per frame; "
-      "annotated frames in %s/\n",
-      errors.size(), approach.size(), errors.empty() ? NAN : errors[errors.size() / 2],
-      times[times.size() / 2], out.c_str());
+      "\nhub found in %zu of %zu frames, median error %.2f px; range measured in %zu, "
+      "median error %.1f %%; yaw in %zu, median error %.1f deg; median %.2f ms per frame "
+      "(recognition and estimation); annotated frames in %s/\n",
+      errors.size(), approach.size(), median(errors), range_errors.size(),
+      100.0 * median(range_errors), yaw_errors.size(), median(yaw_errors), median(times),
+      out.c_str());
   return errors.empty() ? 1 : 0;
 }
