@@ -200,8 +200,8 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   std::sort(edges.begin(), edges.end(),
             [](const Edge& a, const Edge& b) { return a.x_bottom < b.x_bottom; });
 
-  // Pairs of edges. An edge between them must be weaker than both (a shadow's
-  // boundary runs down the tower, the paper's Fig. 6), or they are not one tower.
+  // Pairs of edges, whatever lies between them: a shading line or a shadow's
+  // boundary can run down the tower (the paper's Fig. 6).
   const float max_width = static_cast<float>(params.max_width_frac * image.width);
   struct Pair {
     size_t first, last;
@@ -209,13 +209,9 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   };
   std::vector<Pair> pairs;
   for (size_t i = 0; i + 1 < edges.size(); ++i) {
-    float strongest_inside = 0.f;
     for (size_t j = i + 1; j < edges.size(); ++j) {
       const float width = edges[j].x_bottom - edges[i].x_bottom;
       if (width > max_width) break;
-      const bool blocked = strongest_inside >= std::min(edges[i].length_sum, edges[j].length_sum);
-      strongest_inside = std::max(strongest_inside, edges[j].length_sum);
-      if (blocked) continue;
       const Segment& l = lines[edges[i].longest];
       const Segment& r = lines[edges[j].longest];
       if (undirected_between_deg(undirected_deg(l), undirected_deg(r)) > params.max_edge_angle_deg)
@@ -234,9 +230,15 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
       const Beside b = levels_beside(grey, lines, edges[j].lines, span_top, bottom);
       const float step = static_cast<float>(params.min_edge_step);
       if (std::abs(a.right - a.left) < step || std::abs(b.right - b.left) < step) continue;
-      // Ranked by evidence, the weaker edge's length: a blade edge beside the
-      // tower, or a distant tower (shorter below the horizon), scores lower.
-      pairs.push_back({i, j, std::min(edges[i].length_sum, edges[j].length_sum)});
+      // Ranked by evidence, the weaker edge's length (a blade edge beside the
+      // tower, or a distant tower, scores lower), discounted when the two
+      // outsides differ: a tower stands on one background, while a pair that
+      // ends at a shading line or a shadow's boundary on the tower has tower
+      // beyond it.
+      const float evidence = std::min(edges[i].length_sum, edges[j].length_sum);
+      const float exterior = std::abs(a.left - b.right);
+      pairs.push_back(
+          {i, j, evidence / (1.f + exterior / static_cast<float>(params.exterior_grey_scale))});
     }
   }
   std::sort(pairs.begin(), pairs.end(),

@@ -96,10 +96,10 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
       "(|yaw| > 5)\n",
       yaw_errors.size(), frames, yaw_median, yaw_errors[yaw_errors.size() * 9 / 10], signs_right,
       signs);
-  // Today's level, as a guard; issue 3's targets are 5 % and 3 degrees.
-  EXPECT_LE(range_median, 8.0);
-  EXPECT_LE(yaw_median, 6.0);
-  EXPECT_GE(signs_right, 0.85 * signs);
+  // Issue 3's targets are medians of 5 % and 3 degrees; yaw is not there yet.
+  EXPECT_LE(range_median, 5.0);
+  EXPECT_LE(yaw_median, 4.5);
+  EXPECT_GE(signs_right, 0.9 * signs);
 }
 
 TEST(Accuracy, NoHubWithoutATurbine) {

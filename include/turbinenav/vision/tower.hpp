@@ -20,9 +20,10 @@ struct TowerParams {
   double max_width_frac = 0.35;  // widest tower, fraction of the image width, at the bottom row
   double edge_merge_frac =
       0.015;  // segments this close (fraction of width) at the bottom = one edge
-  double max_edge_angle_deg = 5.0;   // the two edges of a tower are nearly parallel
-  double max_narrowing_frac = 0.05;  // nor narrower at the bottom than at the top (blades are)
-  double min_edge_step = 6.0;        // grey levels between the two sides of an edge
+  double max_edge_angle_deg = 5.0;    // the two edges of a tower are nearly parallel
+  double max_narrowing_frac = 0.05;   // nor narrower at the bottom than at the top (blades are)
+  double min_edge_step = 6.0;         // grey levels between the two sides of an edge
+  double exterior_grey_scale = 10.0;  // a pair's rank halves when its outsides differ by this
 };
 
 struct Tower {
@@ -45,10 +46,10 @@ bool is_near_vertical(const Segment& s, double roll_deg, double tolerance_deg);
 // segments (which shadows and noise cut short) and moves `top` there.
 void extend_tower_top(const cv::Mat& edges, int max_gap_px, Tower& tower);
 
-// Tower candidates, best first: pairs of edges by their weaker edge's length,
-// then single edges by length. An edge is a set of collinear near-vertical segments of which
-// one ends near the bottom. `grey` is the (smoothed) image the segments came
-// from. `tower_segment` marks the segments of all edges.
+// Tower candidates, best first: pairs of edges by their weaker edge's length
+// (less when their outsides differ), then single edges by length. An edge is a set of collinear
+// near-vertical segments of which one ends near the bottom. `grey` is the (smoothed) image the
+// segments came from. `tower_segment` marks the segments of all edges.
 void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double roll_deg,
                  const TowerParams& params, std::vector<Tower>& candidates,
                  std::vector<char>& tower_segment);
