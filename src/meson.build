@@ -25,6 +25,8 @@ core_sources = files(
   'estimation/range.cpp',
   'estimation/tower_edges.cpp',
   'estimation/yaw.cpp',
+  'tracking/hub_tracker.cpp',
+  'tracking/scalar_filter.cpp',
 )
 
 core_deps = [opencv_dep, eigen_dep]

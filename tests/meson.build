@@ -19,6 +19,7 @@ unit_tests = {
   'hub' : 'unit/test_hub.cpp',
   'hard-cases' : 'unit/test_hard_cases.cpp',
   'estimation' : 'unit/test_estimation.cpp',
+  'tracking' : 'unit/test_tracking.cpp',
 }
 foreach name, source : unit_tests
   exe = executable('test-' + name, source, dependencies : [support_dep])

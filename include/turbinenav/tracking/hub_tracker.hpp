@@ -1,0 +1,64 @@
+// Kalman filter on the hub's image position (DESIGN step 9): state x, y, vx,
+// vy with the velocity a random walk; time steps from the frames' timestamps;
+// prediction alone when a frame has no detection; measurements far outside
+// the innovation covariance rejected; the track lost when the position's
+// uncertainty grows past a limit.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace turbinenav {
+
+struct HubTrackerParams {
+  double accel_noise = 2000.0;  // px^2/s^3: spectral density of the velocity's random walk
+  double initial_velocity_sigma = 150.0;  // px/s
+  double gate_sigma = 4.0;      // Mahalanobis distance beyond which a detection is rejected
+  double lost_sigma_px = 30.0;  // track lost when the position sigma (worst axis) passes this
+  double max_gap_s = 2.0;       // a longer gap between frames starts over
+  int max_rejections = 5;       // consecutive rejected detections that restart the track there
+};
+
+enum class TrackState { kNone, kTracking, kCoasting, kLost };
+const char* to_string(TrackState state);
+
+class HubTracker {
+ public:
+  explicit HubTracker(const HubTrackerParams& params = {}) : params_(params) {}
+
+  const HubTrackerParams& params() const { return params_; }
+  void set_params(const HubTrackerParams& params) { params_ = params; }
+
+  // Advances to `time_s` and fuses the detection when there is one (`has_measurement`).
+  // Returns the state after the frame.
+  TrackState update(double time_s, bool has_measurement, const Eigen::Vector2d& measurement,
+                    double measurement_sigma_px);
+  void reset();
+
+  TrackState state() const { return state_; }
+  // A track to steer by: tracking or coasting, not lost.
+  bool valid() const { return state_ == TrackState::kTracking || state_ == TrackState::kCoasting; }
+  // This frame's detection was fused (fresh vision).
+  bool measured() const { return state_ == TrackState::kTracking; }
+  bool last_rejected() const { return last_rejected_; }
+
+  Eigen::Vector2d position() const { return x_.head<2>(); }
+  Eigen::Vector2d velocity() const { return x_.tail<2>(); }
+  Eigen::Matrix2d position_covariance() const { return p_.topLeftCorner<2, 2>(); }
+  double position_sigma_px() const;  // worst axis
+  double time_since_measurement(double time_s) const { return time_s - last_measurement_s_; }
+
+ private:
+  void start(double time_s, const Eigen::Vector2d& z, double sigma);
+  void predict(double dt);
+
+  HubTrackerParams params_;
+  TrackState state_ = TrackState::kNone;
+  Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d p_ = Eigen::Matrix4d::Identity();
+  double time_s_ = 0.0;
+  double last_measurement_s_ = 0.0;
+  int rejections_ = 0;
+  bool last_rejected_ = false;
+};
+
+}  // namespace turbinenav

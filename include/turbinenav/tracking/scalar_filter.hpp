@@ -1,0 +1,42 @@
+// A one-dimensional Kalman filter for slowly changing quantities (distance,
+// relative yaw): the value is a random walk; each measurement comes with its
+// own sigma; one far outside the innovation's spread is rejected, and a run of
+// them restarts the filter at the new level (the quantity really changed).
+#pragma once
+
+#include <cmath>
+
+namespace turbinenav {
+
+struct ScalarFilterParams {
+  double process_sigma_per_s = 1.0;  // how fast the true value may wander, units/sqrt(s)
+  double gate_sigma = 3.5;
+  int max_rejections = 4;
+  double max_gap_s = 3.0;  // a longer gap without a measurement starts over
+};
+
+class ScalarFilter {
+ public:
+  explicit ScalarFilter(const ScalarFilterParams& params = {}) : params_(params) {}
+
+  void set_params(const ScalarFilterParams& params) { params_ = params; }
+  // Predicts to `time_s`; fuses `measurement` when it is finite and its sigma positive.
+  // Returns whether it was used.
+  bool update(double time_s, double measurement, double sigma);
+  void reset() { initialised_ = false; }
+
+  // NaN until the first measurement, and after a gap longer than max_gap_s.
+  double value() const { return initialised_ ? value_ : NAN; }
+  double sigma() const { return initialised_ ? std::sqrt(variance_) : NAN; }
+  bool last_rejected() const { return last_rejected_; }
+
+ private:
+  ScalarFilterParams params_;
+  bool initialised_ = false;
+  double value_ = 0.0, variance_ = 0.0;
+  double time_s_ = 0.0, last_measurement_s_ = 0.0;
+  int rejections_ = 0;
+  bool last_rejected_ = false;
+};
+
+}  // namespace turbinenav

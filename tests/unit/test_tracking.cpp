@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "turbinenav/tracking/hub_tracker.hpp"
+#include "turbinenav/tracking/scalar_filter.hpp"
+
+using namespace turbinenav;
+
+namespace {
+
+// A hub drifting across the frame at constant velocity, seen with pixel noise.
+struct Drift {
+  Eigen::Vector2d start{100.0, 120.0}, velocity{30.0, -8.0};
+  Eigen::Vector2d at(double t) const { return start + velocity * t; }
+};
+
+}  // namespace
+
+TEST(HubTracker, ConvergesOnAMovingHub) {
+  HubTracker tracker;
+  Drift drift;
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  for (int i = 0; i <= 90; ++i) {
+    const double t = i / 30.0;
+    const Eigen::Vector2d z = drift.at(t) + Eigen::Vector2d(noise(rng), noise(rng));
+    EXPECT_EQ(tracker.update(t, true, z, 1.5), TrackState::kTracking);
+  }
+  EXPECT_LT((tracker.position() - drift.at(3.0)).norm(), 1.2);
+  EXPECT_LT((tracker.velocity() - drift.velocity).norm(), 6.0);
+  EXPECT_LT(tracker.position_sigma_px(), 1.5);
+}
+
+TEST(HubTracker, CoastsOnPredictionThenLosesTheTrack) {
+  HubTracker tracker;
+  Drift drift;
+  for (int i = 0; i <= 60; ++i)
+    tracker.update(i / 30.0, true, drift.at(i / 30.0), 1.0);
+  // No detections from t = 2 s: prediction only, along the velocity.
+  double lost_at = -1.0;
+  for (int i = 61; i <= 300; ++i) {
+    const double t = i / 30.0;
+    const TrackState s = tracker.update(t, false, {}, 1.0);
+    if (t < 2.2) {
+      EXPECT_EQ(s, TrackState::kCoasting);
+      EXPECT_LT((tracker.position() - drift.at(t)).norm(), 2.0);
+    }
+    if (s == TrackState::kLost) {
+      lost_at = t;
+      break;
+    }
+  }
+  ASSERT_GT(lost_at, 2.0);
+  EXPECT_LT(lost_at, 5.0);
+  EXPECT_FALSE(tracker.valid());
+  // The next detection starts a new track.
+  EXPECT_EQ(tracker.update(lost_at + 0.1, true, {200.0, 100.0}, 1.0), TrackState::kTracking);
+  EXPECT_NEAR(tracker.position().x(), 200.0, 1e-9);
+}
+
+TEST(HubTracker, LossTimeFollowsTimestampsNotFrameCounts) {
+  // The same gap in seconds loses the track at the same time at 10 and 30 Hz.
+  auto loss_time = [](double rate) {
+    HubTracker tracker;
+    for (int i = 0; i <= 2 * rate; ++i)
+      tracker.update(i / rate, true, {100.0, 100.0}, 1.0);
+    for (int i = static_cast<int>(2 * rate) + 1;; ++i) {
+      if (tracker.update(i / rate, false, {}, 1.0) == TrackState::kLost) return i / rate;
+    }
+  };
+  EXPECT_NEAR(loss_time(10.0), loss_time(30.0), 0.11);
+}
+
+TEST(HubTracker, RejectsADetectionFarOutsideTheGate) {
+  HubTracker tracker;
+  for (int i = 0; i <= 30; ++i)
+    tracker.update(i / 30.0, true, {200.0, 100.0}, 1.0);
+  const Eigen::Vector2d before = tracker.position();
+  EXPECT_EQ(tracker.update(31 / 30.0, true, {300.0, 100.0}, 1.0), TrackState::kCoasting);
+  EXPECT_TRUE(tracker.last_rejected());
+  EXPECT_LT((tracker.position() - before).norm(), 0.5);
+  // A run of them means the hub really is there now.
+  for (int i = 32; i < 32 + 5; ++i)
+    tracker.update(i / 30.0, true, {300.0, 100.0}, 1.0);
+  EXPECT_TRUE(tracker.measured());
+  EXPECT_NEAR(tracker.position().x(), 300.0, 1.0);
+}
+
+TEST(HubTracker, ALongGapOrTimeGoingBackStartsOver) {
+  HubTracker tracker;
+  tracker.update(0.0, true, {10.0, 10.0}, 1.0);
+  tracker.update(5.0, false, {}, 1.0);
+  EXPECT_EQ(tracker.state(), TrackState::kLost);
+  tracker.update(6.0, true, {50.0, 50.0}, 1.0);
+  tracker.update(1.0, true, {80.0, 80.0}, 1.0);  // timestamps went back: a new stream
+  EXPECT_NEAR(tracker.position().x(), 80.0, 1e-9);
+}
+
+TEST(ScalarFilter, SteadiesANoisyMeasurementAndRejectsOutliers) {
+  ScalarFilterParams p;
+  p.process_sigma_per_s = 0.2;
+  ScalarFilter filter(p);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  double sum_sq = 0.0;
+  int n = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double t = i / 30.0;
+    filter.update(t, 10.0 + noise(rng), 3.0);
+    if (i >= 60) sum_sq += (filter.value() - 10.0) * (filter.value() - 10.0), ++n;
+  }
+  EXPECT_LT(std::sqrt(sum_sq / n), 1.0);  // a third of the measurement noise
+  const double before = filter.value();
+  EXPECT_FALSE(filter.update(10.1, 60.0, 3.0));
+  EXPECT_TRUE(filter.last_rejected());
+  EXPECT_DOUBLE_EQ(filter.value(), before);
+  EXPECT_FALSE(filter.update(10.2, NAN, 3.0));  // unknown is not a measurement
+}
+
+TEST(ScalarFilter, FollowsARealStepAndForgetsAfterAGap) {
+  ScalarFilter filter;
+  for (int i = 0; i < 30; ++i)
+    filter.update(i / 30.0, 40.0, 0.5);
+  for (int i = 30; i < 40; ++i)
+    filter.update(i / 30.0, 30.0, 0.5);
+  EXPECT_NEAR(filter.value(), 30.0, 1.0);
+  filter.update(10.0, NAN, 0.5);
+  EXPECT_TRUE(std::isnan(filter.value()));
+}
