@@ -25,6 +25,7 @@ core_sources = files(
   'estimation/range.cpp',
   'estimation/tower_edges.cpp',
   'estimation/yaw.cpp',
+  'guidance/guidance.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/scalar_filter.cpp',
 )

@@ -20,6 +20,7 @@ unit_tests = {
   'hard-cases' : 'unit/test_hard_cases.cpp',
   'estimation' : 'unit/test_estimation.cpp',
   'tracking' : 'unit/test_tracking.cpp',
+  'guidance' : 'unit/test_guidance.cpp',
 }
 foreach name, source : unit_tests
   exe = executable('test-' + name, source, dependencies : [support_dep])

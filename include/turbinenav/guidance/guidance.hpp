@@ -1,0 +1,70 @@
+// The prioritised tasks of DESIGN step 10 (after the paper's section II-A),
+// re-checked every frame, falling back to a higher task as soon as its
+// condition breaks, with hysteresis so that a boundary does not chatter:
+//   SEARCH  no track: hold position, turn toward where the hub was last seen;
+//   T1      hub outside the target box: turn toward it, climb or descend;
+//   T2      |relative yaw| above tolerance: move sideways to reduce it;
+//   T3      farther or nearer than the desired distance: move along the axis;
+//   ARRIVED hold.
+// Commands are in the body frame (forward, right, down in m/s; yaw rate in
+// deg/s, positive turning right). No translation without fresh vision.
+#pragma once
+
+#include <cmath>
+
+namespace turbinenav {
+
+enum class Task { kSearch, kT1, kT2, kT3, kArrived };
+const char* to_string(Task task);
+
+struct Command {
+  double forward = 0.0, right = 0.0, down = 0.0;  // m/s
+  double yaw_rate = 0.0;                          // deg/s
+  bool translates() const { return forward != 0.0 || right != 0.0 || down != 0.0; }
+};
+
+struct GuidanceParams {
+  double desired_distance_m = 30.0;
+  double distance_tolerance_m = 1.0;
+  double yaw_tolerance_deg = 5.0;
+  double box_deg = 4.0;  // half-size of the target box around the aim point, in view angle
+  double aim_x = 0.5, aim_y = 0.5;  // aim point, fractions of the frame
+  double hysteresis = 0.3;     // a task's condition must improve by this fraction before it is left
+  double yaw_rate_gain = 1.5;  // deg/s per degree of bearing error
+  double climb_gain = 0.4;     // m/s per degree of elevation error
+  double lateral_gain = 0.12;  // m/s per degree of relative yaw
+  double forward_gain = 0.25;  // m/s per metre of distance error
+  double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
+  double max_yaw_rate = 20.0;                                       // deg/s
+  double search_yaw_rate = 12.0;                                    // deg/s
+};
+
+// What the guidance knows of the frame.
+struct GuidanceInput {
+  bool track_valid = false;         // a hub track (tracking or coasting)
+  bool fresh = false;               // this frame's detection updated it
+  double hub_x = NAN, hub_y = NAN;  // tracked hub, pixels
+  double distance_m = NAN;          // filtered; NaN when unknown
+  double yaw_deg = NAN;             // filtered; NaN when unknown
+  int width = 0, height = 0;        // frame size
+  double focal_px = 0.0;
+};
+
+class Guidance {
+ public:
+  explicit Guidance(const GuidanceParams& params = {}) : params_(params) {}
+
+  const GuidanceParams& params() const { return params_; }
+  void set_params(const GuidanceParams& params) { params_ = params; }
+
+  Command step(const GuidanceInput& input);
+  Task task() const { return task_; }
+  void reset() { task_ = Task::kSearch, last_side_ = 1.0; }
+
+ private:
+  GuidanceParams params_;
+  Task task_ = Task::kSearch;
+  double last_side_ = 1.0;  // +1: the hub was last seen right of the aim point
+};
+
+}  // namespace turbinenav

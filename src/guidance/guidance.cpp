@@ -1,0 +1,80 @@
+#include "turbinenav/guidance/guidance.hpp"
+
+#include <algorithm>
+
+namespace turbinenav {
+
+namespace {
+
+double clamp_abs(double v, double limit) {
+  return std::clamp(v, -limit, limit);
+}
+
+double degrees(double rad) {
+  return rad * 57.29577951308232;
+}
+
+}  // namespace
+
+const char* to_string(Task task) {
+  switch (task) {
+    case Task::kSearch:
+      return "SEARCH";
+    case Task::kT1:
+      return "T1";
+    case Task::kT2:
+      return "T2";
+    case Task::kT3:
+      return "T3";
+    case Task::kArrived:
+      return "ARRIVED";
+  }
+  return "?";
+}
+
+Command Guidance::step(const GuidanceInput& in) {
+  const GuidanceParams& p = params_;
+  Command cmd;
+  if (!in.track_valid || !std::isfinite(in.hub_x) || in.focal_px <= 0.0) {
+    task_ = Task::kSearch;
+    cmd.yaw_rate = p.search_yaw_rate * last_side_;
+    return cmd;
+  }
+  // Bearing and elevation of the hub from the aim point, in degrees.
+  const double bearing = degrees(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
+  const double below = degrees(std::atan((in.hub_y - p.aim_y * in.height) / in.focal_px));
+  if (bearing != 0.0) last_side_ = bearing > 0.0 ? 1.0 : -1.0;
+
+  // A task already running holds until its condition is clearly met again.
+  const double keep = 1.0 - p.hysteresis;
+  const double box = task_ == Task::kT1 ? p.box_deg * keep : p.box_deg;
+  const bool outside = std::abs(bearing) > box || std::abs(below) > box;
+  const double yaw_tol = task_ == Task::kT2 ? p.yaw_tolerance_deg * keep : p.yaw_tolerance_deg;
+  // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
+  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol;
+  const double dist_tol = task_ == Task::kArrived ? p.distance_tolerance_m * (1.0 + p.hysteresis)
+                                                  : p.distance_tolerance_m;
+  const double distance_error = in.distance_m - p.desired_distance_m;
+  const bool off_distance = !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol;
+
+  if (outside) {
+    task_ = Task::kT1;
+    cmd.yaw_rate = clamp_abs(p.yaw_rate_gain * bearing, p.max_yaw_rate);
+    cmd.down = clamp_abs(p.climb_gain * below, p.max_vertical);
+  } else if (misaligned) {
+    task_ = Task::kT2;
+    if (std::isfinite(in.yaw_deg))
+      cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
+  } else if (off_distance) {
+    task_ = Task::kT3;
+    if (std::isfinite(distance_error))
+      cmd.forward = clamp_abs(p.forward_gain * distance_error, p.max_forward);
+  } else {
+    task_ = Task::kArrived;
+  }
+  // Stale vision (a coasting track) may turn the camera but never move the UAV.
+  if (!in.fresh) cmd.forward = cmd.right = cmd.down = 0.0;
+  return cmd;
+}
+
+}  // namespace turbinenav

@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "turbinenav/guidance/guidance.hpp"
+
+using namespace turbinenav;
+
+namespace {
+
+constexpr double kFocal = 415.7;  // 480 px wide, 60 degrees
+
+// A fresh track with the hub `dx`, `dy` degrees off the aim point.
+GuidanceInput seen(double dx_deg, double dy_deg, double distance, double yaw) {
+  GuidanceInput in;
+  in.track_valid = true;
+  in.fresh = true;
+  in.width = 480;
+  in.height = 270;
+  in.focal_px = kFocal;
+  in.hub_x = 240.0 + kFocal * std::tan(dx_deg * M_PI / 180.0);
+  in.hub_y = 135.0 + kFocal * std::tan(dy_deg * M_PI / 180.0);
+  in.distance_m = distance;
+  in.yaw_deg = yaw;
+  return in;
+}
+
+}  // namespace
+
+TEST(Guidance, SearchTurnsTowardWhereTheHubWasLastSeenAndHolds) {
+  Guidance g;
+  g.step(seen(-10.0, 0.0, 50.0, 0.0));  // last seen on the left
+  GuidanceInput lost;
+  const Command c = g.step(lost);
+  EXPECT_EQ(g.task(), Task::kSearch);
+  EXPECT_FALSE(c.translates());
+  EXPECT_LT(c.yaw_rate, 0.0);
+  g.step(seen(10.0, 0.0, 50.0, 0.0));
+  EXPECT_GT(g.step(lost).yaw_rate, 0.0);
+}
+
+TEST(Guidance, T1TurnsTowardTheHubAndClimbsOrDescends) {
+  Guidance g;
+  const Command right_low = g.step(seen(8.0, 6.0, 50.0, 20.0));
+  EXPECT_EQ(g.task(), Task::kT1);
+  EXPECT_GT(right_low.yaw_rate, 0.0);
+  EXPECT_GT(right_low.down, 0.0);  // hub below the aim point: descend
+  EXPECT_EQ(right_low.forward, 0.0);
+  EXPECT_EQ(right_low.right, 0.0);
+  const Command left_high = g.step(seen(-8.0, -6.0, 50.0, 20.0));
+  EXPECT_LT(left_high.yaw_rate, 0.0);
+  EXPECT_LT(left_high.down, 0.0);
+}
+
+TEST(Guidance, T1HasHysteresisAtTheBoxEdge) {
+  Guidance g;
+  g.step(seen(5.0, 0.0, 50.0, 0.0));
+  ASSERT_EQ(g.task(), Task::kT1);
+  g.step(seen(3.5, 0.0, 50.0, 0.0));  // inside the box, but not by the margin
+  EXPECT_EQ(g.task(), Task::kT1);
+  g.step(seen(2.0, 0.0, 50.0, 0.0));
+  EXPECT_NE(g.task(), Task::kT1);
+  g.step(seen(3.5, 0.0, 50.0, 0.0));  // coming from T2, 3.5 is inside
+  EXPECT_NE(g.task(), Task::kT1);
+}
+
+TEST(Guidance, T2MovesSidewaysTowardTheAxis) {
+  Guidance g;
+  const Command c = g.step(seen(0.0, 0.0, 50.0, 20.0));
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_GT(c.right, 0.0);  // positive yaw: the axis is to the right
+  EXPECT_EQ(c.forward, 0.0);
+  EXPECT_LT(g.step(seen(0.0, 0.0, 50.0, -20.0)).right, 0.0);
+  // Unknown yaw: no alignment can be shown, so T2 holds still.
+  const Command unknown = g.step(seen(0.0, 0.0, 50.0, NAN));
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_FALSE(unknown.translates());
+}
+
+TEST(Guidance, T3ApproachesToTheDesiredDistanceThenArrives) {
+  GuidanceParams p;
+  p.desired_distance_m = 30.0;
+  Guidance g(p);
+  const Command far = g.step(seen(0.0, 0.0, 50.0, 1.0));
+  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_GT(far.forward, 0.0);
+  EXPECT_LE(far.forward, p.max_forward);
+  const Command near = g.step(seen(0.0, 0.0, 25.0, 1.0));
+  EXPECT_LT(near.forward, 0.0);  // too close: back off
+  const Command there = g.step(seen(0.0, 0.0, 30.5, 1.0));
+  EXPECT_EQ(g.task(), Task::kArrived);
+  EXPECT_FALSE(there.translates());
+  EXPECT_EQ(there.yaw_rate, 0.0);
+  g.step(seen(0.0, 0.0, 31.2, 1.0));  // within the hysteresis
+  EXPECT_EQ(g.task(), Task::kArrived);
+}
+
+TEST(Guidance, FallsBackToAHigherTaskTheMomentItsConditionBreaks) {
+  Guidance g;
+  g.step(seen(0.0, 0.0, 50.0, 1.0));
+  ASSERT_EQ(g.task(), Task::kT3);
+  g.step(seen(6.0, 0.0, 50.0, 1.0));
+  EXPECT_EQ(g.task(), Task::kT1);
+  g.step(seen(0.0, 0.0, 30.0, 1.0));
+  ASSERT_EQ(g.task(), Task::kArrived);
+  g.step(seen(0.0, 0.0, 30.0, 9.0));
+  EXPECT_EQ(g.task(), Task::kT2);
+  g.step(GuidanceInput{});
+  EXPECT_EQ(g.task(), Task::kSearch);
+}
+
+TEST(Guidance, StaleVisionNeverMovesTheUav) {
+  Guidance g;
+  for (const GuidanceInput& base :
+       {seen(8.0, 6.0, 50.0, 20.0), seen(0.0, 0.0, 50.0, 20.0), seen(0.0, 0.0, 50.0, 0.0)}) {
+    GuidanceInput coasting = base;
+    coasting.fresh = false;
+    EXPECT_FALSE(g.step(coasting).translates()) << to_string(g.task());
+  }
+}
+
+TEST(Guidance, CommandsAreLimited) {
+  GuidanceParams p;
+  Guidance g(p);
+  const Command turn = g.step(seen(28.0, 15.0, 80.0, 40.0));
+  EXPECT_LE(std::abs(turn.yaw_rate), p.max_yaw_rate);
+  EXPECT_LE(std::abs(turn.down), p.max_vertical);
+  EXPECT_LE(std::abs(g.step(seen(0.0, 0.0, 80.0, 50.0)).right), p.max_lateral);
+  EXPECT_LE(std::abs(g.step(seen(0.0, 0.0, 200.0, 0.0)).forward), p.max_forward);
+}
