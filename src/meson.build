@@ -26,6 +26,8 @@ core_sources = files(
   'estimation/tower_edges.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
+  'sim/closed_loop.cpp',
+  'sim/vehicle.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/scalar_filter.cpp',
 )

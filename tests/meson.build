@@ -31,6 +31,11 @@ endforeach
 accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
 test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true)
 
+# The loop closed in simulation; prints success rate, times and clearances.
+closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
+  dependencies : [support_dep, dependency('threads')])
+test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true, is_parallel : false)
+
 if get_option('benchmarks')
   benchmark_dep = dependency('benchmark')
   executable('bench-core', 'bench/bench_core.cpp',

@@ -1,0 +1,63 @@
+// The loop closed in one process, as it will be flown: render what the camera
+// sees -> recognise -> estimate -> track -> guide -> move the vehicle.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "turbinenav/estimation/turbine_model.hpp"
+#include "turbinenav/guidance/guidance.hpp"
+#include "turbinenav/scene/scene.hpp"
+#include "turbinenav/sim/vehicle.hpp"
+#include "turbinenav/tracking/hub_tracker.hpp"
+#include "turbinenav/tracking/scalar_filter.hpp"
+
+namespace turbinenav {
+
+struct LoopStart {
+  double distance_m = 60.0;         // horizontal, from the tower's axis
+  double yaw_deg = 30.0;            // relative yaw, DESIGN.md's sign
+  double heading_offset_deg = 0.0;  // the camera points this far away from the hub
+  double height_m = 0.0;            // above the rotor centre
+};
+
+struct LoopParams {
+  double frame_rate_hz = 10.0;
+  double max_time_s = 240.0;
+  double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
+  GuidanceParams guidance;
+  HubTrackerParams tracker;
+  ScalarFilterParams distance_filter{1.5, 3.5, 4, 3.0};
+  ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
+  VehicleParams vehicle;
+};
+
+struct LoopSample {
+  double time_s;
+  Eigen::Vector3d position;
+  double heading_deg;
+  Task task;
+  bool detected;
+  bool fresh;  // the tracker accepted this frame's detection
+  double distance_m, true_distance_m;
+  double yaw_deg, true_yaw_deg;
+  Command command;
+};
+
+struct LoopResult {
+  bool arrived = false;                                // ARRIVED held for arrive_hold_s
+  double time_s = 0.0;                                 // simulated time at the end
+  double final_distance_m = 0.0, final_yaw_deg = 0.0;  // truth at the end
+  double min_blade_clearance_m = 1e9;                  // closest the UAV came to any blade
+  Task final_task = Task::kSearch;
+  int frames = 0, detections = 0;
+};
+
+// `scene` gives the turbine, world, camera intrinsics and sensor; its pose is the vehicle's.
+LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
+                           const LoopStart& start, const LoopParams& params, std::uint64_t seed,
+                           std::vector<LoopSample>* log = nullptr);
+
+}  // namespace turbinenav

@@ -1,0 +1,55 @@
+// A multirotor as the guidance sees it through ArduPilot: velocity and yaw-rate
+// set-points in the body frame, tracked with a first-order lag and bounded
+// acceleration, after a command latency; wind gusts push it; a gimbal holds
+// the camera level but for a small residual; without a set-point for
+// `guided_timeout_s` it stops, as ArduPilot does.
+#pragma once
+
+#include <deque>
+#include <random>
+
+#include <Eigen/Core>
+
+#include "turbinenav/guidance/guidance.hpp"
+#include "turbinenav/scene/camera.hpp"
+
+namespace turbinenav {
+
+struct VehicleParams {
+  double velocity_lag_s = 0.6;
+  double max_accel = 2.5;  // m/s^2
+  double yaw_rate_lag_s = 0.3;
+  double max_yaw_accel = 90.0;       // deg/s^2
+  double gust_sigma = 0.4;           // m/s, steady-state spread of the horizontal gusts
+  double gust_time_s = 4.0;          // their correlation time
+  double gimbal_residual_deg = 1.0;  // roll and pitch left by the gimbal
+  double command_latency_s = 0.1;
+  double guided_timeout_s = 3.0;
+};
+
+class Vehicle {
+ public:
+  Vehicle(const VehicleParams& params, const Eigen::Vector3d& position, double heading_deg,
+          std::uint64_t seed);
+
+  // A set-point sent at `time_s`; it takes effect after the latency.
+  void command(double time_s, const Command& c);
+  void step(double time_s, double dt);
+
+  const Eigen::Vector3d& position() const { return position_; }
+  double heading_deg() const { return heading_deg_; }
+  const Eigen::Vector3d& velocity() const { return velocity_; }
+  Pose camera_pose() const;
+
+ private:
+  VehicleParams params_;
+  Eigen::Vector3d position_, velocity_ = Eigen::Vector3d::Zero(), gust_ = Eigen::Vector3d::Zero();
+  double heading_deg_, yaw_rate_ = 0.0;
+  double roll_deg_ = 0.0, pitch_deg_ = 0.0;
+  std::deque<std::pair<double, Command>> pending_;
+  Command active_;
+  double active_since_ = -1e9;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace turbinenav

@@ -1,0 +1,90 @@
+// The loop closed in simulation from seeded random starts: 40-80 m from the
+// tower, up to 60 degrees off the rotor axis, the camera turned up to 45
+// degrees away (the turbine sometimes out of the first view), gusts and
+// sensor noise. Prints the success rate, times and clearances; asserts the
+// safety properties on every run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <thread>
+
+#include "rendered.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
+
+using namespace turbinenav;
+
+namespace {
+
+struct Flight {
+  LoopStart start;
+  SceneSpec scene;
+  LoopResult result;
+  bool moved_without_fresh_vision = false;
+};
+
+}  // namespace
+
+TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
+  constexpr int kRuns = 12;
+  const LoopParams params;
+  const double clearance_margin = 5.0;  // m from any blade
+  std::vector<Flight> runs(kRuns);
+  std::mt19937_64 rng(2026);
+  for (Flight& r : runs) {
+    r.scene.intrinsics = Intrinsics::from_hfov(480, 270, 60.0);
+    randomise_world(rng, r.scene);
+    r.scene.world.other_turbines.clear();
+    r.scene.turbine.rotor_heading_deg = std::uniform_real_distribution<double>(0, 360)(rng);
+    r.scene.turbine.rotor_phase_deg = std::uniform_real_distribution<double>(0, 360)(rng);
+    r.start.distance_m = std::uniform_real_distribution<double>(40, 80)(rng);
+    r.start.yaw_deg = std::uniform_real_distribution<double>(-60, 60)(rng);
+    r.start.heading_offset_deg = std::uniform_real_distribution<double>(-45, 45)(rng);
+    r.start.height_m = std::uniform_real_distribution<double>(-4, 4)(rng);
+  }
+  // Two workers: the machine's two cores.
+  auto work = [&](int first) {
+    for (int i = first; i < kRuns; i += 2) {
+      std::vector<LoopSample> log;
+      runs[i].result = run_closed_loop(runs[i].scene, test::model_of(runs[i].scene.turbine),
+                                       runs[i].start, params, 1000 + i, &log);
+      for (const LoopSample& s : log)
+        if (s.command.translates() && !s.fresh) runs[i].moved_without_fresh_vision = true;
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+
+  int arrived = 0;
+  std::vector<double> times;
+  double min_clearance = 1e9;
+  for (int i = 0; i < kRuns; ++i) {
+    const Flight& r = runs[i];
+    const bool ok =
+        r.result.arrived &&
+        std::abs(r.result.final_distance_m - params.guidance.desired_distance_m) <= 1.5 &&
+        std::abs(r.result.final_yaw_deg) <= params.guidance.yaw_tolerance_deg + 2.0;
+    arrived += ok;
+    if (ok) times.push_back(r.result.time_s);
+    min_clearance = std::min(min_clearance, r.result.min_blade_clearance_m);
+    std::printf(
+        "run %2d: start %4.1f m %+5.1f deg, camera %+5.1f deg off | %s after %5.1f s: %5.1f m "
+        "%+5.1f deg "
+        "(%s), clearance %4.1f m, detected %d/%d frames\n",
+        i, r.start.distance_m, r.start.yaw_deg, r.start.heading_offset_deg,
+        ok ? "ARRIVED" : "failed ", r.result.time_s, r.result.final_distance_m,
+        r.result.final_yaw_deg, to_string(r.result.final_task), r.result.min_blade_clearance_m,
+        r.result.detections, r.result.frames);
+    EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << i;
+    EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << i;
+  }
+  std::sort(times.begin(), times.end());
+  std::printf(
+      "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
+      "clearance %.1f m\n",
+      arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
+  // Today's level, as a guard; only ever raised.
+  EXPECT_GE(arrived, 3);
+}
