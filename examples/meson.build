@@ -1,2 +1,11 @@
 executable('turbinenav-render', 'render_scene.cpp', dependencies : [core_dep])
 executable('turbinenav-demo', 'demo.cpp', dependencies : [core_dep])
+fly = executable('turbinenav-fly', 'fly.cpp', dependencies : [core_dep])
+
+# A sample flight and its plots (the paper's Figs. 1, 8 and 9).
+python3 = find_program('/usr/bin/python3', required : false)
+if python3.found()
+  test('flight-plots', find_program('plot_test.sh'),
+    args : [fly.full_path(), files('plot_flight.py'), meson.current_build_dir() / 'flight'],
+    depends : [fly], suite : 'sim', timeout : 300)
+endif

@@ -29,7 +29,8 @@ struct LoopParams {
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
   GuidanceParams guidance;
   HubTrackerParams tracker;
-  ScalarFilterParams distance_filter{1.5, 3.5, 4, 3.0};
+  // The UAV cannot change its range by metres in a frame: a jump needs 1.5 s of agreement.
+  ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
   VehicleParams vehicle;
 };
