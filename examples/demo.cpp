@@ -51,12 +51,7 @@ int main(int argc, char** argv) {
   Detector detector;
   cv::Mat bgr, grey;
   GroundTruth truth;
-  TurbineModel model;  // the data sheet of the rendered turbine
-  model.tower_top_diameter = approach.front().turbine.tower_top_diameter;
-  model.tower_base_diameter = approach.front().turbine.tower_base_diameter;
-  model.tower_height = approach.front().turbine.tower_height;
-  model.hub_offset = approach.front().turbine.hub_offset;
-  model.blade_length = approach.front().turbine.blade_length;
+  const TurbineModel model = approach.front().turbine.data_sheet();
   std::vector<double> errors, times, range_errors, yaw_errors;
   for (size_t i = 0; i < approach.size(); ++i) {
     const SceneSpec& spec = approach[i];

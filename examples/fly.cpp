@@ -43,12 +43,7 @@ int main(int argc, char** argv) {
   SceneSpec scene;
   scene.intrinsics = Intrinsics::from_hfov(480, 270, 60.0);
   scene.turbine.rotor_phase_deg = phase;
-  TurbineModel model;
-  model.tower_top_diameter = scene.turbine.tower_top_diameter;
-  model.tower_base_diameter = scene.turbine.tower_base_diameter;
-  model.tower_height = scene.turbine.tower_height;
-  model.hub_offset = scene.turbine.hub_offset;
-  model.blade_length = scene.turbine.blade_length;
+  const TurbineModel model = scene.turbine.data_sheet();
   const LoopParams params;
   std::vector<LoopSample> log;
   const LoopResult r = run_closed_loop(scene, model, start, params, seed, &log);

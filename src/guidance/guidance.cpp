@@ -2,16 +2,14 @@
 
 #include <algorithm>
 
+#include "turbinenav/angles.hpp"
+
 namespace turbinenav {
 
 namespace {
 
 double clamp_abs(double v, double limit) {
   return std::clamp(v, -limit, limit);
-}
-
-double degrees(double rad) {
-  return rad * 57.29577951308232;
 }
 
 }  // namespace
@@ -41,8 +39,8 @@ Command Guidance::step(const GuidanceInput& in) {
     return cmd;
   }
   // Bearing and elevation of the hub from the aim point, in degrees.
-  const double bearing = degrees(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
-  const double below = degrees(std::atan((in.hub_y - p.aim_y * in.height) / in.focal_px));
+  const double bearing = rad2deg(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
+  const double below = rad2deg(std::atan((in.hub_y - p.aim_y * in.height) / in.focal_px));
   if (bearing != 0.0) last_side_ = bearing > 0.0 ? 1.0 : -1.0;
 
   // A task already running holds until its condition is clearly met again.

@@ -67,7 +67,7 @@ GroundTruth compute_ground_truth(const SceneSpec& spec) {
     gt.hub_in_view = inside(k, px);
     for (int b = 0; b < 3; ++b) {
       Eigen::Vector2d tip;
-      const Eigen::Vector3d dir = scene::blade_direction(t, b);
+      const Eigen::Vector3d dir = t.blade_direction(b);
       // A point near the hub gives the image direction even when the tip is behind the camera.
       if (t.has_blades && cam.project(centre + dir * std::min(5.0, t.blade_length), tip)) {
         const Eigen::Vector2d d = tip - px;
@@ -117,7 +117,7 @@ GroundTruth compute_ground_truth(const SceneSpec& spec) {
 
   gt.turbine_in_view = gt.tower_in_view || gt.hub_in_view;
   for (int b = 0; b < 3 && !gt.turbine_in_view && t.has_blades; ++b) {
-    const Eigen::Vector3d dir = scene::blade_direction(t, b);
+    const Eigen::Vector3d dir = t.blade_direction(b);
     for (int i = 1; i <= 10; ++i) {
       if (cam.project(centre + dir * (t.blade_length * i / 10.0), px) && inside(k, px)) {
         gt.turbine_in_view = true;

@@ -20,6 +20,24 @@ double TurbineSpec::tower_radius_at(double z) const {
   return 0.5 * (tower_base_diameter + (tower_top_diameter - tower_base_diameter) * f);
 }
 
+Eigen::Vector3d TurbineSpec::blade_direction(int blade) const {
+  // Seen from the front (looking along -axis), "right" is (-axis) x up.
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d right = (-rotor_axis()).cross(up);
+  const double theta = deg2rad(rotor_phase_deg + 120.0 * blade);
+  return std::cos(theta) * up + std::sin(theta) * right;
+}
+
+TurbineModel TurbineSpec::data_sheet() const {
+  TurbineModel m;
+  m.tower_top_diameter = tower_top_diameter;
+  m.tower_base_diameter = tower_base_diameter;
+  m.tower_height = tower_height;
+  m.hub_offset = hub_offset;
+  m.blade_length = blade_length;
+  return m;
+}
+
 const char* to_string(Sky sky) {
   switch (sky) {
     case Sky::kClear:

@@ -241,7 +241,7 @@ void append_blades(const TurbineSpec& t, const Eigen::Vector3d& eye, const Light
   const double pitch = deg2rad(t.blade_pitch_deg);
 
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d span = blade_direction(t, k);
+    const Eigen::Vector3d span = t.blade_direction(k);
     const Eigen::Vector3d in_plane = axis.cross(span);
     const Eigen::Vector3d chord_dir = std::cos(pitch) * in_plane + std::sin(pitch) * axis;
     Eigen::Vector3d normal = span.cross(chord_dir).normalized();
@@ -284,14 +284,6 @@ std::array<Eigen::Vector3d, 2> tower_outline_points(const TurbineSpec& t,
     pts[i] = Eigen::Vector3d(t.base.x() + r * std::cos(phi), t.base.y() + r * std::sin(phi), z);
   }
   return pts;
-}
-
-Eigen::Vector3d blade_direction(const TurbineSpec& t, int blade) {
-  // Seen from the front (looking along -axis), "right" is (-axis) x up.
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d right = (-t.rotor_axis()).cross(up);
-  const double theta = deg2rad(t.rotor_phase_deg + 120.0 * blade);
-  return std::cos(theta) * up + std::sin(theta) * right;
 }
 
 void append_turbine(const TurbineSpec& turbine, const Eigen::Vector3d& eye, const Lighting& light,

@@ -34,7 +34,4 @@ double tower_tangent_half_angle(double radius, double eye_distance);
 std::array<Eigen::Vector3d, 2> tower_outline_points(const TurbineSpec& turbine,
                                                     const Eigen::Vector3d& eye, double z);
 
-// Blade span direction (unit, from the rotor centre toward the tip).
-Eigen::Vector3d blade_direction(const TurbineSpec& turbine, int blade);
-
 }  // namespace turbinenav::scene

@@ -24,14 +24,9 @@ double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
 // Closest distance from `p` to the blades (rotor centre to tip, each).
 double blade_clearance(const TurbineSpec& t, const Eigen::Vector3d& p) {
   const Eigen::Vector3d c = t.rotor_centre();
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d right = (-t.rotor_axis()).cross(up);
   double best = 1e9;
-  for (int k = 0; k < 3; ++k) {
-    const double a = deg2rad(t.rotor_phase_deg + 120.0 * k);
-    best = std::min(best, segment_distance(
-                              p, c, c + (std::cos(a) * up + std::sin(a) * right) * t.blade_length));
-  }
+  for (int k = 0; k < 3; ++k)
+    best = std::min(best, segment_distance(p, c, c + t.blade_direction(k) * t.blade_length));
   return best;
 }
 

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <numeric>
 
-namespace turbinenav {
+#include "turbinenav/angles.hpp"
 
-namespace {
-constexpr double kDegToRad = 0.017453292519943295;
-}
+namespace turbinenav {
 
 void select_blade_segments(const std::vector<Segment>& lines, const std::vector<char>& excluded,
                            cv::Point2f centre, float radius, std::vector<int>& selected,
@@ -61,7 +59,7 @@ void group_blades(const std::vector<Segment>& lines, const std::vector<int>& sel
     const size_t idx = order[(start + k) % n];
     const double angle = directions_deg[idx];
     if (k == 0 || angle_between_deg(angle, previous) > tolerance_deg) {
-      if (k > 0) blades.back().angle_deg = wrap_deg(std::atan2(acc.sx, acc.sy) / kDegToRad);
+      if (k > 0) blades.back().angle_deg = wrap_deg(rad2deg(std::atan2(acc.sx, acc.sy)));
       blades.emplace_back();
       acc = {};
     }
@@ -69,11 +67,11 @@ void group_blades(const std::vector<Segment>& lines, const std::vector<int>& sel
     Blade& b = blades.back();
     b.lines.push_back(selected[idx]);
     b.length_sum += len;
-    acc.sx += len * std::sin(angle * kDegToRad);
-    acc.sy += len * std::cos(angle * kDegToRad);
+    acc.sx += len * std::sin(deg2rad(angle));
+    acc.sy += len * std::cos(deg2rad(angle));
     previous = angle;
   }
-  blades.back().angle_deg = wrap_deg(std::atan2(acc.sx, acc.sy) / kDegToRad);
+  blades.back().angle_deg = wrap_deg(rad2deg(std::atan2(acc.sx, acc.sy)));
 }
 
 void vote_blades(std::vector<Blade>& blades, const BladeParams& params,

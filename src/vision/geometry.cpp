@@ -2,11 +2,9 @@
 
 #include <limits>
 
-namespace turbinenav {
+#include "turbinenav/angles.hpp"
 
-namespace {
-constexpr double kRadToDeg = 57.29577951308232;
-}
+namespace turbinenav {
 
 double wrap_deg(double deg) {
   double d = std::fmod(deg, 360.0);
@@ -17,7 +15,7 @@ double wrap_deg(double deg) {
 double direction_deg(cv::Point2f from, cv::Point2f to) {
   const double dx = static_cast<double>(to.x) - from.x;
   const double dy = static_cast<double>(to.y) - from.y;
-  return wrap_deg(std::atan2(dx, -dy) * kRadToDeg);
+  return wrap_deg(rad2deg(std::atan2(dx, -dy)));
 }
 
 double undirected_deg(const Segment& s) {

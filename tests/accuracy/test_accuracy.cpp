@@ -71,7 +71,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
     const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
     const FrameEstimate e =
         estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
-                       spec.pose.pitch_deg, k, test::model_of(spec.turbine));
+                       spec.pose.pitch_deg, k, spec.turbine.data_sheet());
     if (e.range.ok())
       range_errors.push_back(100.0 * std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0));
     if (e.yaw.ok()) {

@@ -47,7 +47,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   auto work = [&](int first) {
     for (int i = first; i < kRuns; i += 2) {
       std::vector<LoopSample> log;
-      runs[i].result = run_closed_loop(runs[i].scene, test::model_of(runs[i].scene.turbine),
+      runs[i].result = run_closed_loop(runs[i].scene, runs[i].scene.turbine.data_sheet(),
                                        runs[i].start, params, 1000 + i, &log);
       for (const LoopSample& s : log)
         if (s.command.translates() && !s.fresh) runs[i].moved_without_fresh_vision = true;

@@ -30,16 +30,6 @@ SceneSpec easy_view(double distance_m, double yaw_deg, double phase_deg) {
   return s;
 }
 
-TurbineModel model_of(const TurbineSpec& t) {
-  TurbineModel m;
-  m.tower_top_diameter = t.tower_top_diameter;
-  m.tower_base_diameter = t.tower_base_diameter;
-  m.tower_height = t.tower_height;
-  m.hub_offset = t.hub_offset;
-  m.blade_length = t.blade_length;
-  return m;
-}
-
 double hub_error(const Detection& d, const GroundTruth& truth) {
   if (!d.found) return std::numeric_limits<double>::infinity();
   return std::hypot(d.hub.x - truth.hub_px.x(), d.hub.y - truth.hub_px.y());

@@ -3,7 +3,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/scene/scene.hpp"
@@ -23,9 +22,6 @@ Rendered render(const SceneSpec& spec);
 // A clear, calm view: 480x270, the rotor centre a little above the frame's
 // centre, the given distance and relative yaw.
 SceneSpec easy_view(double distance_m = 45.0, double yaw_deg = 10.0, double phase_deg = 20.0);
-
-// The data sheet of a rendered turbine, as an operator would enter it.
-TurbineModel model_of(const TurbineSpec& turbine);
 
 // Pixel distance between the detection's hub and the truth (infinity if none).
 double hub_error(const Detection& d, const GroundTruth& truth);

@@ -9,7 +9,6 @@
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
-using turbinenav::test::model_of;
 using turbinenav::test::render;
 
 namespace {
@@ -26,7 +25,7 @@ Measured measure(const SceneSpec& spec) {
   const Detection& d = detector.detect(m.frame.grey, spec.pose.roll_deg);
   m.found = d.found;
   m.estimate = estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
-                              spec.pose.pitch_deg, spec.intrinsics, model_of(spec.turbine));
+                              spec.pose.pitch_deg, spec.intrinsics, spec.turbine.data_sheet());
   return m;
 }
 
@@ -73,7 +72,7 @@ TEST(Estimation, RangeFromTheTrueOutlineIsExactWithTheTaperModel) {
     edges.y_from = from;
     edges.y_to = to;
     const RangeEstimate r = range_from_tower(edges, gt.tower_top_px.y(), s.pose.pitch_deg,
-                                             s.intrinsics, model_of(s.turbine));
+                                             s.intrinsics, s.turbine.data_sheet());
     ASSERT_TRUE(r.ok());
     EXPECT_NEAR(r.distance_m / gt.distance_tower_m, 1.0, 0.004) << distance;
     // Without the taper (the paper's width at the bottom row) it is far off.

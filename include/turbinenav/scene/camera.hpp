@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "turbinenav/angles.hpp"
+
 namespace turbinenav {
 
 struct Intrinsics {
@@ -62,13 +64,5 @@ class Camera {
   Pose pose_;
   Eigen::Matrix3d r_cw_;  // rows: right, down, forward
 };
-
-constexpr double kPi = 3.14159265358979323846;
-inline double deg2rad(double d) {
-  return d * kPi / 180.0;
-}
-inline double rad2deg(double r) {
-  return r * 180.0 / kPi;
-}
 
 }  // namespace turbinenav

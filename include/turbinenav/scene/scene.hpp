@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/scene/camera.hpp"
 
 namespace turbinenav {
@@ -35,6 +36,10 @@ struct TurbineSpec {
   Eigen::Vector3d rotor_centre() const;
   Eigen::Vector3d rotor_axis() const;  // unit, horizontal, pointing out of the rotor's front
   double tower_radius_at(double z) const;
+  // Unit span direction of blade 0, 1 or 2, from the rotor centre toward its tip.
+  Eigen::Vector3d blade_direction(int blade) const;
+  // What an operator would enter from this turbine's data sheet.
+  TurbineModel data_sheet() const;
 };
 
 enum class Sky { kClear, kCloudy, kOvercast };
