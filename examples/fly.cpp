@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
                "# tower_x=%.3f tower_y=%.3f rotor_x=%.3f rotor_y=%.3f axis_x=%.4f axis_y=%.4f "
                "desired=%.2f\n",
                scene.turbine.base.x(), scene.turbine.base.y(), c.x(), c.y(), axis.x(), axis.y(),
-               params.guidance.desired_distance_m);
+               params.navigator.guidance.desired_distance_m);
   std::fprintf(f,
                "time_s,x,y,z,heading_deg,task,detected,fresh,distance_m,true_distance_m,yaw_deg,"
                "true_yaw_deg,"

@@ -26,6 +26,7 @@ core_sources = files(
   'estimation/tower_edges.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
+  'nav/navigator.cpp',
   'sim/closed_loop.cpp',
   'sim/vehicle.cpp',
   'tracking/hub_tracker.cpp',

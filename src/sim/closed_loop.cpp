@@ -5,10 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
-#include "turbinenav/vision/detector.hpp"
 
 namespace turbinenav {
 
@@ -40,10 +38,9 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                                      start.heading_offset_deg, 0.0, 0.0);
   Vehicle vehicle(params.vehicle, first.position, first.heading_deg, seed);
   SceneRenderer renderer;
-  Detector detector;
-  HubTracker tracker(params.tracker);
-  ScalarFilter distance(params.distance_filter), yaw(params.yaw_filter);
-  Guidance guidance(params.guidance);
+  NavigatorParams nav_params = params.navigator;
+  nav_params.turbine = model;
+  Navigator navigator(nav_params);
   cv::Mat bgr, grey;
   GroundTruth truth;
   LoopResult result;
@@ -56,42 +53,23 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     spec.seed = seed * 100003 + static_cast<std::uint64_t>(result.frames);
     renderer.render(spec, bgr, &truth);
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    const Detection& d = detector.detect(grey, spec.pose.roll_deg);
-    const FrameEstimate e =
-        estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
-                       spec.pose.pitch_deg, spec.intrinsics, model);
-    const double hub_sigma = d.axes.size() >= 2 ? 1.0 : std::max(1.0, 0.3 * d.scale_px);
-    tracker.update(t, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), hub_sigma);
-    // Only a detection the track accepted feeds the estimates' filters.
-    const bool fresh = tracker.measured();
-    distance.update(t, fresh ? e.range.distance_m : NAN, e.range.sigma_m);
-    yaw.update(t, fresh ? e.yaw.yaw_deg : NAN, std::max(0.5, e.yaw.sigma_deg));
-
-    GuidanceInput in;
-    in.track_valid = tracker.valid();
-    in.fresh = fresh;
-    in.hub_x = tracker.position().x();
-    in.hub_y = tracker.position().y();
-    in.distance_m = distance.value();
-    in.yaw_deg = yaw.value();
-    in.width = spec.intrinsics.width;
-    in.height = spec.intrinsics.height;
-    in.focal_px = spec.intrinsics.fx;
-    const Command cmd = guidance.step(in);
+    const NavFrame& f =
+        navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg, spec.intrinsics);
+    const Command cmd = f.command;
     vehicle.command(t, cmd);
 
     ++result.frames;
-    result.detections += d.found ? 1 : 0;
+    result.detections += f.detected ? 1 : 0;
     result.min_blade_clearance_m =
         std::min(result.min_blade_clearance_m, blade_clearance(spec.turbine, vehicle.position()));
     if (log)
-      log->push_back({t, vehicle.position(), vehicle.heading_deg(), guidance.task(), d.found, fresh,
-                      in.distance_m, truth.distance_tower_m, in.yaw_deg, truth.yaw_deg, cmd});
+      log->push_back({t, vehicle.position(), vehicle.heading_deg(), f.task, f.detected, f.fresh,
+                      f.distance_m, truth.distance_tower_m, f.yaw_deg, truth.yaw_deg, cmd});
     result.time_s = t;
-    result.final_task = guidance.task();
+    result.final_task = f.task;
     result.final_distance_m = truth.distance_tower_m;
     result.final_yaw_deg = truth.yaw_deg;
-    if (guidance.task() == Task::kArrived) {
+    if (f.task == Task::kArrived) {
       if (arrived_since < 0.0) arrived_since = t;
       if (t - arrived_since >= params.arrive_hold_s) {
         result.arrived = true;

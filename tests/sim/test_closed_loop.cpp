@@ -64,8 +64,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
     const Flight& r = runs[i];
     const bool ok =
         r.result.arrived &&
-        std::abs(r.result.final_distance_m - params.guidance.desired_distance_m) <= 1.5 &&
-        std::abs(r.result.final_yaw_deg) <= params.guidance.yaw_tolerance_deg + 2.0;
+        std::abs(r.result.final_distance_m - params.navigator.guidance.desired_distance_m) <= 1.5 &&
+        std::abs(r.result.final_yaw_deg) <= params.navigator.guidance.yaw_tolerance_deg + 2.0;
     arrived += ok;
     if (ok) times.push_back(r.result.time_s);
     min_clearance = std::min(min_clearance, r.result.min_blade_clearance_m);

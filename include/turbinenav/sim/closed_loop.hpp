@@ -9,10 +9,9 @@
 
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
+#include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/scene/scene.hpp"
 #include "turbinenav/sim/vehicle.hpp"
-#include "turbinenav/tracking/hub_tracker.hpp"
-#include "turbinenav/tracking/scalar_filter.hpp"
 
 namespace turbinenav {
 
@@ -27,11 +26,7 @@ struct LoopParams {
   double frame_rate_hz = 10.0;
   double max_time_s = 240.0;
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
-  GuidanceParams guidance;
-  HubTrackerParams tracker;
-  // The UAV cannot change its range by metres in a frame: a jump needs 1.5 s of agreement.
-  ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
-  ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
+  NavigatorParams navigator;  // its turbine model is replaced by run_closed_loop's `model`
   VehicleParams vehicle;
 };
 

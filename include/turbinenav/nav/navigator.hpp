@@ -1,0 +1,89 @@
+// One frame through the whole method, as the element and the simulation run
+// it: recognise -> estimate -> track -> guide. Owns the state that persists
+// across frames (buffers, the hub track, the distance and yaw filters, the
+// guidance task), so a stream of frames allocates once.
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "turbinenav/estimation/estimator.hpp"
+#include "turbinenav/estimation/turbine_model.hpp"
+#include "turbinenav/guidance/guidance.hpp"
+#include "turbinenav/scene/camera.hpp"
+#include "turbinenav/tracking/hub_tracker.hpp"
+#include "turbinenav/tracking/scalar_filter.hpp"
+#include "turbinenav/vision/detector.hpp"
+
+namespace turbinenav {
+
+struct NavigatorParams {
+  DetectorParams detector;
+  EstimatorParams estimator;
+  HubTrackerParams tracker;
+  // The UAV cannot change its range by metres in a frame: a jump needs 1.5 s of agreement.
+  ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
+  ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
+  double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
+  GuidanceParams guidance;
+  TurbineModel turbine;
+};
+
+// What is known after one frame. NaN for anything unknown.
+struct NavFrame {
+  bool detected = false;  // recognition found a hub in this frame
+  bool fresh = false;     // ... and the track accepted it
+  TrackState track = TrackState::kNone;
+  bool tracking() const { return track == TrackState::kTracking || track == TrackState::kCoasting; }
+
+  Eigen::Vector2d hub{NAN, NAN};           // tracked
+  Eigen::Matrix2d hub_covariance = Eigen::Matrix2d::Constant(NAN);
+  Eigen::Vector2d hub_measured{NAN, NAN};  // this frame's detection
+  Eigen::Vector2d tower_top{NAN, NAN};
+  double tower_width_px = NAN;  // at the tower's top row, from the sub-pixel edges
+
+  double distance_m = NAN, distance_sigma_m = NAN;  // filtered
+  double yaw_deg = NAN, yaw_sigma_deg = NAN;        // filtered
+  double distance_measured_m = NAN;                 // this frame alone
+  double yaw_measured_deg = NAN;
+
+  double blades_deg[3] = {NAN, NAN, NAN};
+  int blade_count = 0;
+  double rotor_phase_deg = NAN;
+
+  Task task = Task::kSearch;
+  Command command;
+};
+
+class Navigator {
+ public:
+  explicit Navigator(const NavigatorParams& params = {});
+
+  const NavigatorParams& params() const { return params_; }
+  // Takes effect from the next frame; the track and filters are kept.
+  void set_params(const NavigatorParams& params);
+
+  // Forgets the track, the filters and the task (a new stream, a new resolution).
+  void reset();
+
+  // `grey` is CV_8UC1 of `camera`'s size; `time_s` the frame's timestamp;
+  // roll and pitch the camera's attitude in degrees (right side down, up).
+  const NavFrame& process(const cv::Mat& grey, double time_s, double roll_deg, double pitch_deg,
+                          const Intrinsics& camera);
+
+  const NavFrame& last() const { return frame_; }
+  const Detection& detection() const { return detector_.last(); }
+  const FrameEstimate& estimate() const { return estimate_; }
+  const HubTracker& tracker() const { return tracker_; }
+
+ private:
+  NavigatorParams params_;
+  Detector detector_;
+  HubTracker tracker_;
+  ScalarFilter distance_, yaw_;
+  Guidance guidance_;
+  FrameEstimate estimate_;
+  NavFrame frame_;
+};
+
+}  // namespace turbinenav

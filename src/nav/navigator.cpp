@@ -1,0 +1,90 @@
+#include "turbinenav/nav/navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace turbinenav {
+
+Navigator::Navigator(const NavigatorParams& params)
+    : params_(params),
+      detector_(params.detector),
+      tracker_(params.tracker),
+      distance_(params.distance_filter),
+      yaw_(params.yaw_filter),
+      guidance_(params.guidance) {}
+
+void Navigator::set_params(const NavigatorParams& params) {
+  params_ = params;
+  detector_.set_params(params.detector);
+  tracker_.set_params(params.tracker);
+  distance_.set_params(params.distance_filter);
+  yaw_.set_params(params.yaw_filter);
+  guidance_.set_params(params.guidance);
+}
+
+void Navigator::reset() {
+  tracker_.reset();
+  distance_.reset();
+  yaw_.reset();
+  guidance_.reset();
+  estimate_ = FrameEstimate{};
+  frame_ = NavFrame{};
+}
+
+const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
+                                   double pitch_deg, const Intrinsics& camera) {
+  const Detection& d = detector_.detect(grey, roll_deg);
+  estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg, camera,
+                             params_.turbine, params_.estimator);
+
+  // Blade axes pin the hub to about a pixel; lines alone to a fraction of the tower's width.
+  const double hub_sigma = d.axes.size() >= 2
+                               ? std::max(1.0, params_.estimator.hub_sigma_axes_px)
+                               : std::max(1.0, params_.estimator.hub_sigma_lines_widths * d.scale_px);
+  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), hub_sigma);
+  // Only a detection the track accepted feeds the estimates' filters.
+  const bool fresh = tracker_.measured();
+  distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m);
+  yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
+              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg));
+
+  NavFrame& f = frame_;
+  f = NavFrame{};
+  f.detected = d.found;
+  f.fresh = fresh;
+  f.track = tracker_.state();
+  if (tracker_.valid()) {
+    f.hub = tracker_.position();
+    f.hub_covariance = tracker_.position_covariance();
+  }
+  if (d.found) f.hub_measured = Eigen::Vector2d(d.hub.x, d.hub.y);
+  if (const Tower* tower = d.tower()) {
+    f.tower_top = Eigen::Vector2d(tower->top.x, tower->top.y);
+    f.tower_width_px = estimate_.range.width_at_top_px;
+  }
+  f.distance_m = distance_.value();
+  f.distance_sigma_m = distance_.sigma();
+  f.yaw_deg = yaw_.value();
+  f.yaw_sigma_deg = yaw_.sigma();
+  f.distance_measured_m = estimate_.range.distance_m;
+  f.yaw_measured_deg = estimate_.yaw.yaw_deg;
+  f.blade_count = estimate_.blade_count;
+  std::copy(std::begin(estimate_.blades_deg), std::end(estimate_.blades_deg), f.blades_deg);
+  f.rotor_phase_deg = estimate_.rotor_phase_deg;
+
+  GuidanceInput in;
+  in.track_valid = tracker_.valid();
+  in.fresh = fresh;
+  in.hub_x = f.hub.x();
+  in.hub_y = f.hub.y();
+  in.distance_m = f.distance_m;
+  in.yaw_deg = f.yaw_deg;
+  in.width = camera.width;
+  in.height = camera.height;
+  in.focal_px = camera.fx;
+  f.command = guidance_.step(in);
+  f.task = guidance_.task();
+  return f;
+}
+
+}  // namespace turbinenav
