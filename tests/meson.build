@@ -43,3 +43,20 @@ if get_option('benchmarks')
     include_directories : include_directories('support'),
     link_with : test_support)
 endif
+
+# The elements, in GstHarness and in real pipelines (the plugin from the build tree).
+gstcheck_dep = dependency('gstreamer-check-1.0')
+gst_test_support = static_library('gst-test-support', 'support/gst_frames.cpp',
+  dependencies : [core_dep, gst_dep, gstvideo_dep, gtest_dep])
+gst_support_dep = declare_dependency(link_with : gst_test_support,
+  dependencies : [support_dep, meta_dep, gstcheck_dep, gstvideo_dep])
+gst_test_env = environment()
+gst_test_env.set('GST_PLUGIN_PATH', meson.project_build_root() / 'gst')
+gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
+gst_tests = {
+  'turbinenav-element' : 'gst/test_turbinenav_element.cpp',
+}
+foreach name, source : gst_tests
+  exe = executable('test-' + name, source, dependencies : [gst_support_dep])
+  test(name, exe, suite : 'gst', timeout : 300, env : gst_test_env, depends : [gst_plugin])
+endforeach

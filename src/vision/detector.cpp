@@ -9,6 +9,8 @@ const char* to_string(DetectFailure failure) {
   switch (failure) {
     case DetectFailure::kNone:
       return "none";
+    case DetectFailure::kFrameTooSmall:
+      return "frame-too-small";
     case DetectFailure::kNoLines:
       return "no-lines";
     case DetectFailure::kNoTower:
@@ -35,6 +37,11 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
   r.axes.clear();
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
+  if (grey.empty() || grey.rows < kMinFrameSide || grey.cols < kMinFrameSide) {
+    r.lines.clear();
+    r.failure = DetectFailure::kFrameTooSmall;
+    return r;
+  }
 
   r.thresholds = edge_detector_.detect(grey, params_.edges, edges_);
   line_detector_.detect(edges_, params_.lines, r.lines);

@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "turbinenav/vision/grey.hpp"
+#include "turbinenav/video/grey_view.hpp"
 
 using namespace turbinenav;
 

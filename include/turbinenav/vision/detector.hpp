@@ -38,7 +38,18 @@ struct DetectorParams {
   }
 };
 
-enum class DetectFailure { kNone, kNoLines, kNoTower, kTooFewBlades, kBladesInconsistent, kNoHub };
+enum class DetectFailure {
+  kNone,
+  kFrameTooSmall,
+  kNoLines,
+  kNoTower,
+  kTooFewBlades,
+  kBladesInconsistent,
+  kNoHub
+};
+
+// Smaller frames cannot show a tower and blades as lines: they are not searched.
+constexpr int kMinFrameSide = 24;
 const char* to_string(DetectFailure failure);
 
 struct Detection {

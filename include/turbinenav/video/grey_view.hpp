@@ -6,12 +6,9 @@
 
 #include <opencv2/core.hpp>
 
+#include "turbinenav/video/pixel_format.hpp"
+
 namespace turbinenav {
-
-enum class PixelFormat { kGray8, kI420, kNV12, kBGR, kRGB, kBGRx, kRGBx, kBGRA, kRGBA };
-
-const char* to_string(PixelFormat format);
-int bytes_per_pixel(PixelFormat format);  // of plane 0
 
 // A grey view of a frame. GRAY8 and the luma plane of I420/NV12 are wrapped
 // without a copy; packed RGB formats are converted once, into `scratch`, which

@@ -1,0 +1,412 @@
+// turbinenav in a GstHarness: negotiation, the meta on every buffer and its
+// values in every format, properties, the attitude event, timestamps, the
+// overlay, messages, telemetry and bad frames.
+#include <gst/check/gstharness.h>
+#include <gst/video/gstvideometa.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "gst_frames.hpp"
+#include "rendered.hpp"
+#include "turbinenav/gstturbinenavattitude.h"
+#include "turbinenav/gstturbinenavmeta.h"
+#include "turbinenav/nav/navigator.hpp"
+
+using namespace turbinenav;
+using namespace turbinenav::test;
+
+namespace {
+
+constexpr GstClockTime kFrame = GST_SECOND / 10;
+
+struct Harness {
+  GstHarness* h;
+  explicit Harness(const std::string& caps) : h(gst_harness_new("turbinenav")) {
+    gst_harness_set_src_caps_str(h, caps.c_str());
+  }
+  ~Harness() { gst_harness_teardown(h); }
+  GObject* element() const { return G_OBJECT(h->element); }
+
+  // Pushes `bgr` in `format` and returns the buffer that came out (owned by the caller).
+  GstBuffer* run(const cv::Mat& bgr, GstVideoFormat format, GstClockTime pts) {
+    EXPECT_EQ(gst_harness_push(h, buffer_from_bgr(bgr, format, pts)), GST_FLOW_OK);
+    return gst_harness_pull(h);
+  }
+};
+
+double hub_error(const GstTurbineNavMeta* m, const GroundTruth& t) {
+  return std::hypot(m->hub_measured_x - t.hub_px.x(), m->hub_measured_y - t.hub_px.y());
+}
+
+}  // namespace
+
+// The element must report what the core finds on the same frame, in every format (the grey
+// image differs a little between RGB and YUV conversions), and the hub where it was drawn.
+TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  Navigator core;
+  NavFrame expected;
+  for (int i = 0; i < 5; ++i)
+    expected = core.process(r.grey, i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
+  ASSERT_TRUE(std::isfinite(expected.distance_m));
+  ASSERT_TRUE(std::isfinite(expected.yaw_deg));
+  for (GstVideoFormat format : kFormats) {
+    SCOPED_TRACE(gst_video_format_to_string(format));
+    Harness harness(caps_string(format, r.bgr.cols, r.bgr.rows));
+    g_object_set(harness.element(), "pitch", r.spec.pose.pitch_deg, nullptr);
+    GstTurbineNavMeta* m = nullptr;
+    GstBuffer* out = nullptr;
+    // A few frames: the distance and yaw filters need agreement before they report.
+    for (int i = 0; i < 5; ++i) {
+      if (out) gst_buffer_unref(out);
+      out = harness.run(r.bgr, format, i * kFrame);
+      m = gst_buffer_get_turbine_nav_meta(out);
+      ASSERT_NE(m, nullptr);
+      EXPECT_EQ(m->frame, static_cast<guint64>(i));
+    }
+    EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED);
+    EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_TRACKING);
+    EXPECT_EQ(m->width, r.bgr.cols);
+    EXPECT_LT(hub_error(m, r.truth), 2.0);
+    EXPECT_NEAR(m->distance_m, expected.distance_m, 0.02 * expected.distance_m);
+    EXPECT_NEAR(m->yaw_deg, expected.yaw_deg, 1.0);
+    EXPECT_NEAR(m->tower_width_px, expected.tower_width_px, 0.3);
+    EXPECT_GE(m->n_blades, 2u);
+    EXPECT_TRUE(std::isfinite(m->proc_ms));
+    GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, 0);
+    ASSERT_NE(roi, nullptr);
+    EXPECT_STREQ(g_quark_to_string(roi->roi_type), "turbine-hub");
+    EXPECT_LE(roi->x, m->hub_x);
+    EXPECT_GE(roi->x + roi->w, m->hub_x);
+    gst_buffer_unref(out);
+  }
+}
+
+TEST(TurbineNavElement, RefusesUnsupportedFormats) {
+  GstHarness* h = gst_harness_new("turbinenav");
+  GstCaps* yuy2 = gst_caps_from_string("video/x-raw,format=YUY2,width=64,height=64");
+  EXPECT_FALSE(gst_pad_query_accept_caps(h->srcpad ? GST_PAD_PEER(h->srcpad) : nullptr, yuy2));
+  gst_caps_unref(yuy2);
+  gst_harness_teardown(h);
+
+  // In a pipeline, linking fails with the element's name and the caps it cannot take.
+  GError* error = nullptr;
+  GstElement* p = gst_parse_launch(
+      "videotestsrc num-buffers=1 ! video/x-raw,format=YUY2 ! turbinenav ! fakesink", &error);
+  ASSERT_NE(error, nullptr);
+  const std::string message = error->message;
+  EXPECT_NE(message.find("can't handle caps video/x-raw, format=(string)YUY2"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("turbinenav"), std::string::npos) << message;
+  g_clear_error(&error);
+  if (p) gst_object_unref(p);
+}
+
+TEST(TurbineNavElement, EmptySceneHasAMetaWithEverythingUnknownAndNoRoi) {
+  std::mt19937_64 rng(3);
+  const Rendered r = render(random_empty_view(rng, Intrinsics::from_hfov(480, 270, 60.0), true));
+  Harness harness(caps_string(GST_VIDEO_FORMAT_I420, 480, 270));
+  for (int i = 0; i < 20; ++i) {
+    GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_I420, i * kFrame);
+    const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+    ASSERT_NE(m, nullptr);
+    EXPECT_EQ(m->flags & GST_TURBINE_NAV_FLAG_DETECTED, 0u);
+    EXPECT_TRUE(std::isnan(m->hub_x));
+    EXPECT_TRUE(std::isnan(m->distance_m));
+    EXPECT_TRUE(std::isnan(m->yaw_deg));
+    EXPECT_EQ(m->task, GST_TURBINE_NAV_TASK_SEARCH);
+    EXPECT_FALSE(gst_turbine_nav_meta_translates(m));
+    EXPECT_EQ(gst_buffer_get_video_region_of_interest_meta_id(out, 0), nullptr);
+    gst_buffer_unref(out);
+  }
+}
+
+TEST(TurbineNavElement, PropertiesHaveRangesDefaultsAndBlurbs) {
+  Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, 64, 64));
+  guint n = 0;
+  GParamSpec** specs = g_object_class_list_properties(G_OBJECT_GET_CLASS(harness.element()), &n);
+  int ours = 0;
+  for (guint i = 0; i < n; ++i) {
+    GParamSpec* p = specs[i];
+    if (p->owner_type != G_OBJECT_TYPE(harness.element())) continue;
+    ++ours;
+    SCOPED_TRACE(p->name);
+    const char* blurb = g_param_spec_get_blurb(p);
+    ASSERT_NE(blurb, nullptr);
+    EXPECT_GT(std::strlen(blurb), 10u);
+    EXPECT_TRUE(p->flags & GST_PARAM_MUTABLE_PLAYING);
+    if (G_IS_PARAM_SPEC_DOUBLE(p)) {
+      const GParamSpecDouble* d = G_PARAM_SPEC_DOUBLE(p);
+      EXPECT_LT(d->minimum, d->maximum);
+      EXPECT_GE(d->default_value, d->minimum);
+      EXPECT_LE(d->default_value, d->maximum);
+    }
+  }
+  g_free(specs);
+  EXPECT_GE(ours, 60);
+
+  // DESIGN.md's contract names.
+  for (const char* name : {"hfov", "focal-length", "tower-top-diameter", "tower-base-diameter",
+                           "tower-height", "hub-offset", "desired-distance", "yaw-tolerance",
+                           "overlay", "telemetry-location"})
+    EXPECT_NE(g_object_class_find_property(G_OBJECT_GET_CLASS(harness.element()), name), nullptr)
+        << name;
+
+  g_object_set(harness.element(), "desired-distance", 42.0, "overlay", TRUE, "vote-limit", 4,
+               nullptr);
+  double d = 0.0;
+  gboolean overlay = FALSE;
+  int votes = 0;
+  g_object_get(harness.element(), "desired-distance", &d, "overlay", &overlay, "vote-limit",
+               &votes, nullptr);
+  EXPECT_EQ(d, 42.0);
+  EXPECT_TRUE(overlay);
+  EXPECT_EQ(votes, 4);
+}
+
+TEST(TurbineNavElement, DesiredDistanceChangedWhilePlayingTakesEffect) {
+  const Rendered r = render(easy_view(45.0, 0.5, 20.0));
+  Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
+  // Centred and aligned: T3 drives toward the desired distance, forward when it is nearer.
+  g_object_set(harness.element(), "desired-distance", 30.0, "yaw-tolerance", 10.0, "target-box",
+               30.0, nullptr);
+  std::vector<double> forward;
+  for (int i = 0; i < 20; ++i) {
+    if (i == 10) g_object_set(harness.element(), "desired-distance", 60.0, nullptr);
+    GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
+    forward.push_back(gst_buffer_get_turbine_nav_meta(out)->cmd_forward);
+    gst_buffer_unref(out);
+  }
+  EXPECT_GT(forward[9], 0.0);   // 45 m, wants 30: forward
+  EXPECT_LT(forward[19], 0.0);  // 45 m, wants 60: back
+}
+
+TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
+  // A camera rolled 15 degrees: the tower leans beyond the search tolerance unless the
+  // element knows the roll.
+  SceneSpec spec = easy_view(45.0, 10.0, 20.0);
+  spec.pose.roll_deg = 15.0;
+  const Rendered r = render(spec);
+  auto detected = [&](bool send_attitude) {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
+    int found = 0;
+    for (int i = 0; i < 5; ++i) {
+      if (send_attitude) {
+        EXPECT_TRUE(gst_harness_push_upstream_event(
+            harness.h, gst_turbine_nav_attitude_event_new(15.0, 0.0)));
+      }
+      GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
+      const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+      if ((m->flags & GST_TURBINE_NAV_FLAG_DETECTED) && hub_error(m, r.truth) < 3.0) ++found;
+      gst_buffer_unref(out);
+    }
+    return found;
+  };
+  EXPECT_EQ(detected(true), 5);
+  EXPECT_EQ(detected(false), 0);
+}
+
+TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFixedMount) {
+  SceneSpec spec = easy_view(45.0, 10.0, 20.0);
+  spec.pose.roll_deg = 15.0;
+  const Rendered r = render(spec);
+  Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
+  g_object_set(harness.element(), "roll", 15.0, nullptr);
+  GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, 0);
+  EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
+  gst_buffer_unref(out);
+  // The vehicle rolled -15 on a fixed mount of +15: level camera, wrong for this frame.
+  gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0));
+  out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, kFrame);
+  EXPECT_FALSE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
+  gst_buffer_unref(out);
+  g_object_set(harness.element(), "gimbal", TRUE, nullptr);
+  out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, 2 * kFrame);
+  EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
+  gst_buffer_unref(out);
+}
+
+TEST(TurbineNavElement, TrackTimeComesFromTimestampsNotFrameCounts) {
+  const Rendered hub = render(easy_view(45.0, 10.0, 20.0));
+  std::mt19937_64 rng(5);
+  const Rendered empty =
+      render(random_empty_view(rng, Intrinsics::from_hfov(480, 270, 60.0), false));
+  // Frames without the hub after a track: how many until it is lost, at a spacing.
+  auto frames_until_lost = [&](GstClockTime spacing) {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, 480, 270));
+    GstClockTime t = 0;
+    for (int i = 0; i < 5; ++i, t += spacing)
+      gst_buffer_unref(harness.run(hub.bgr, GST_VIDEO_FORMAT_GRAY8, t));
+    for (int i = 1; i <= 200; ++i, t += spacing) {
+      GstBuffer* out = harness.run(empty.bgr, GST_VIDEO_FORMAT_GRAY8, t);
+      const bool tracking = gst_buffer_get_turbine_nav_meta(out)->flags &
+                            GST_TURBINE_NAV_FLAG_TRACKING;
+      gst_buffer_unref(out);
+      if (!tracking) return i;
+    }
+    return 1000;
+  };
+  const int fast = frames_until_lost(GST_SECOND / 30);
+  const int slow = frames_until_lost(GST_SECOND / 3);
+  EXPECT_GT(fast, 2 * slow) << "at 30 Hz " << fast << " frames, at 3 Hz " << slow;
+  EXPECT_GE(slow, 1);
+}
+
+TEST(TurbineNavElement, OverlayChangesPixelsOnlyWhenEnabledAndColoursChroma) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  for (GstVideoFormat format : kFormats) {
+    SCOPED_TRACE(gst_video_format_to_string(format));
+    GstBuffer* in = buffer_from_bgr(r.bgr, format, 0);
+    const std::string before = buffer_bytes(in);
+    gst_buffer_unref(in);
+    for (const bool overlay : {false, true}) {
+      Harness harness(caps_string(format, r.bgr.cols, r.bgr.rows));
+      g_object_set(harness.element(), "overlay", overlay ? TRUE : FALSE, nullptr);
+      GstBuffer* out = harness.run(r.bgr, format, 0);
+      const std::string after = buffer_bytes(out);
+      gst_buffer_unref(out);
+      ASSERT_EQ(after.size(), before.size());
+      if (!overlay) {
+        EXPECT_EQ(after, before);
+        continue;
+      }
+      EXPECT_NE(after, before);
+      // YUV: the chroma planes change too (colour, not a grey smear in luma).
+      if (format == GST_VIDEO_FORMAT_I420 || format == GST_VIDEO_FORMAT_NV12) {
+        const std::size_t luma = static_cast<std::size_t>(GST_ROUND_UP_4(r.bgr.cols)) * r.bgr.rows;
+        EXPECT_NE(after.substr(luma), before.substr(luma));
+      }
+    }
+  }
+}
+
+TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
+  const Rendered small = render(easy_view(45.0, 10.0, 20.0));
+  SceneSpec big_spec = easy_view(45.0, 10.0, 20.0);
+  big_spec.intrinsics = Intrinsics::from_hfov(960, 540, 60.0);
+  const Rendered big = render(big_spec);
+  Harness harness(caps_string(GST_VIDEO_FORMAT_I420, 480, 270));
+  for (int i = 0; i < 5; ++i)
+    gst_buffer_unref(harness.run(small.bgr, GST_VIDEO_FORMAT_I420, i * kFrame));
+  gst_harness_set_src_caps_str(harness.h, caps_string(GST_VIDEO_FORMAT_I420, 960, 540).c_str());
+  GstBuffer* out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 5 * kFrame);
+  const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+  EXPECT_EQ(m->width, 960);
+  // A fresh track at the new hub, not the old one's prediction dragged by a rejected jump.
+  EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_FRESH);
+  EXPECT_LT(std::hypot(m->hub_x - big.truth.hub_px.x(), m->hub_y - big.truth.hub_px.y()), 3.0);
+  gst_buffer_unref(out);
+}
+
+TEST(TurbineNavElement, TinyAndOddFramesPassWithAMetaAndNoDetection) {
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(7, 3), cv::Size(3, 7),
+                              cv::Size(23, 23), cv::Size(401, 1), cv::Size(1, 301),
+                              cv::Size(33, 19)}) {
+    for (GstVideoFormat format : kFormats) {
+      SCOPED_TRACE(std::to_string(size.width) + "x" + std::to_string(size.height) + " " +
+                   gst_video_format_to_string(format));
+      cv::Mat bgr(size, CV_8UC3);
+      cv::randu(bgr, 0, 256);
+      Harness harness(caps_string(format, size.width, size.height));
+      g_object_set(harness.element(), "overlay", TRUE, nullptr);
+      for (int i = 0; i < 3; ++i) {
+        GstBuffer* out = harness.run(bgr, format, i * kFrame);
+        ASSERT_NE(out, nullptr);
+        const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+        ASSERT_NE(m, nullptr);
+        EXPECT_FALSE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED);
+        EXPECT_FALSE(gst_turbine_nav_meta_translates(m));
+        gst_buffer_unref(out);
+      }
+    }
+  }
+}
+
+TEST(TurbineNavElement, MessagesFollowTheUpdatesProperty) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  auto count = [&](const char* updates) {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
+    GstBus* bus = gst_bus_new();
+    gst_element_set_bus(harness.h->element, bus);
+    gst_util_set_object_arg(harness.element(), "updates", updates);
+    for (int i = 0; i < 10; ++i)
+      gst_buffer_unref(harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame));
+    int n = 0;
+    while (GstMessage* msg = gst_bus_pop_filtered(bus, GST_MESSAGE_ELEMENT)) {
+      const GstStructure* s = gst_message_get_structure(msg);
+      if (gst_structure_has_name(s, "turbinenav")) {
+        ++n;
+        EXPECT_TRUE(gst_structure_has_field(s, "hub"));
+        EXPECT_TRUE(gst_structure_has_field(s, "distance_m"));
+        EXPECT_TRUE(gst_structure_has_field(s, "cmd"));
+        EXPECT_NE(gst_structure_get_string(s, "task"), nullptr);
+      }
+      gst_message_unref(msg);
+    }
+    gst_element_set_bus(harness.h->element, nullptr);
+    gst_object_unref(bus);
+    return n;
+  };
+  EXPECT_EQ(count("every-frame"), 10);
+  EXPECT_EQ(count("none"), 0);
+  const int changes = count("on-change");
+  EXPECT_GE(changes, 1);
+  EXPECT_LT(changes, 10);
+}
+
+TEST(TurbineNavElement, TelemetryHasOneFlushedLinePerFrameWithNullForUnknown) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  const std::string path = ::testing::TempDir() + "turbinenav-telemetry.jsonl";
+  std::mt19937_64 rng(9);
+  const Rendered empty =
+      render(random_empty_view(rng, Intrinsics::from_hfov(480, 270, 60.0), false));
+  {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_NV12, 480, 270));
+    g_object_set(harness.element(), "telemetry-location", path.c_str(), nullptr);
+    gst_buffer_unref(harness.run(empty.bgr, GST_VIDEO_FORMAT_NV12, 0));
+    for (int i = 1; i < 4; ++i)
+      gst_buffer_unref(harness.run(r.bgr, GST_VIDEO_FORMAT_NV12, i * kFrame));
+    // Flushed per frame: readable while the element still runs.
+    std::ifstream live(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(live, line);) lines.push_back(line);
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(lines[0].rfind("{\"frame\": 0, \"pts\": 0, \"detected\": false", 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find("\"hub\": null"), std::string::npos);
+    EXPECT_NE(lines[0].find("\"distance_m\": null"), std::string::npos);
+    EXPECT_NE(lines[0].find("\"task\": \"SEARCH\""), std::string::npos);
+    EXPECT_NE(lines[3].find("\"detected\": true"), std::string::npos);
+    EXPECT_NE(lines[3].find("\"pts\": 300000000"), std::string::npos);
+    EXPECT_NE(lines[3].find("\"cmd\": {\"forward\": "), std::string::npos);
+  }
+}
+
+TEST(TurbineNavElement, UnwritableTelemetryLocationIsAClearError) {
+  GError* error = nullptr;
+  GstElement* p = gst_parse_launch(
+      "turbinesrc num-buffers=2 ! turbinenav telemetry-location=/nonexistent/dir/t.jsonl ! "
+      "fakesink",
+      &error);
+  ASSERT_EQ(error, nullptr);
+  gst_element_set_state(p, GST_STATE_PLAYING);
+  GstBus* bus = gst_element_get_bus(p);
+  GstMessage* msg = gst_bus_timed_pop_filtered(bus, 10 * GST_SECOND,
+                                               static_cast<GstMessageType>(GST_MESSAGE_ERROR |
+                                                                           GST_MESSAGE_EOS));
+  ASSERT_NE(msg, nullptr);
+  ASSERT_EQ(GST_MESSAGE_TYPE(msg), GST_MESSAGE_ERROR);
+  GError* err = nullptr;
+  gst_message_parse_error(msg, &err, nullptr);
+  EXPECT_NE(std::string(err->message).find("Could not open telemetry file"), std::string::npos)
+      << err->message;
+  g_clear_error(&err);
+  gst_message_unref(msg);
+  gst_object_unref(bus);
+  gst_element_set_state(p, GST_STATE_NULL);
+  gst_object_unref(p);
+}

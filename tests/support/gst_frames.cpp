@@ -1,0 +1,93 @@
+#include "gst_frames.hpp"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "turbinenav/video/write_frame.hpp"
+
+namespace turbinenav::test {
+
+const GstVideoFormat kFormats[9] = {
+    GST_VIDEO_FORMAT_GRAY8, GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_NV12,
+    GST_VIDEO_FORMAT_BGR,   GST_VIDEO_FORMAT_RGB,  GST_VIDEO_FORMAT_BGRx,
+    GST_VIDEO_FORMAT_RGBx,  GST_VIDEO_FORMAT_BGRA, GST_VIDEO_FORMAT_RGBA,
+};
+
+namespace {
+
+PixelFormat core_format(GstVideoFormat f) {
+  switch (f) {
+    case GST_VIDEO_FORMAT_GRAY8:
+      return PixelFormat::kGray8;
+    case GST_VIDEO_FORMAT_I420:
+      return PixelFormat::kI420;
+    case GST_VIDEO_FORMAT_NV12:
+      return PixelFormat::kNV12;
+    case GST_VIDEO_FORMAT_BGR:
+      return PixelFormat::kBGR;
+    case GST_VIDEO_FORMAT_RGB:
+      return PixelFormat::kRGB;
+    case GST_VIDEO_FORMAT_BGRx:
+      return PixelFormat::kBGRx;
+    case GST_VIDEO_FORMAT_RGBx:
+      return PixelFormat::kRGBx;
+    case GST_VIDEO_FORMAT_BGRA:
+      return PixelFormat::kBGRA;
+    case GST_VIDEO_FORMAT_RGBA:
+      return PixelFormat::kRGBA;
+    default:
+      throw std::invalid_argument("unsupported format");
+  }
+}
+
+}  // namespace
+
+std::string caps_string(GstVideoFormat format, int width, int height, int fps) {
+  return std::string("video/x-raw,format=") + gst_video_format_to_string(format) +
+         ",width=" + std::to_string(width) + ",height=" + std::to_string(height) +
+         ",framerate=" + std::to_string(fps) + "/1";
+}
+
+GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTime pts,
+                           GstClockTime duration) {
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, format, bgr.cols, bgr.rows);
+  GstBuffer* buf = gst_buffer_new_allocate(nullptr, GST_VIDEO_INFO_SIZE(&info), nullptr);
+  GstVideoFrame frame;
+  gst_video_frame_map(&frame, &info, buf, GST_MAP_WRITE);
+  std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
+  std::size_t strides[3] = {0, 0, 0};
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame); ++i) {
+    planes[i] = static_cast<std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
+    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
+  }
+  cv::Mat scratch[2];
+  write_frame(bgr, core_format(format), planes, strides, scratch);
+  gst_video_frame_unmap(&frame);
+  GST_BUFFER_PTS(buf) = pts;
+  GST_BUFFER_DURATION(buf) = duration;
+  return buf;
+}
+
+std::string buffer_bytes(GstBuffer* buffer) {
+  GstMapInfo map;
+  gst_buffer_map(buffer, &map, GST_MAP_READ);
+  std::string bytes(reinterpret_cast<const char*>(map.data), map.size);
+  gst_buffer_unmap(buffer, &map);
+  return bytes;
+}
+
+}  // namespace turbinenav::test
+
+namespace {
+
+// gst_init before any test of a binary that links this file.
+class GstInit : public ::testing::Environment {
+ public:
+  void SetUp() override { gst_init(nullptr, nullptr); }
+};
+const ::testing::Environment* const kGstInit =
+    ::testing::AddGlobalTestEnvironment(new GstInit);
+
+}  // namespace

@@ -1,0 +1,24 @@
+// Rendered frames as GStreamer buffers, for element and pipeline tests.
+#pragma once
+
+#include <string>
+
+#include <gst/gst.h>
+#include <gst/video/video.h>
+#include <opencv2/core.hpp>
+
+namespace turbinenav::test {
+
+// Every format turbinenav and turbinesrc handle.
+extern const GstVideoFormat kFormats[9];
+
+std::string caps_string(GstVideoFormat format, int width, int height, int fps = 10);
+
+// `bgr` written into a new buffer of `format` (default strides), timestamped.
+GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTime pts,
+                           GstClockTime duration = GST_SECOND / 10);
+
+// The buffer's bytes, for before/after comparisons.
+std::string buffer_bytes(GstBuffer* buffer);
+
+}  // namespace turbinenav::test
