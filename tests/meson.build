@@ -48,13 +48,15 @@ endif
 gstcheck_dep = dependency('gstreamer-check-1.0')
 gst_test_support = static_library('gst-test-support', 'support/gst_frames.cpp',
   dependencies : [core_dep, gst_dep, gstvideo_dep, gtest_dep])
-gst_support_dep = declare_dependency(link_with : gst_test_support,
-  dependencies : [support_dep, meta_dep, gstcheck_dep, gstvideo_dep])
+gst_support_dep = declare_dependency(link_whole : gst_test_support,
+  dependencies : [support_dep, meta_dep, gstcheck_dep, gstvideo_dep,
+    dependency('gstreamer-app-1.0')])
 gst_test_env = environment()
 gst_test_env.set('GST_PLUGIN_PATH', meson.project_build_root() / 'gst')
 gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
 gst_tests = {
   'turbinenav-element' : 'gst/test_turbinenav_element.cpp',
+  'pipelines' : 'gst/test_pipelines.cpp',
 }
 foreach name, source : gst_tests
   exe = executable('test-' + name, source, dependencies : [gst_support_dep])

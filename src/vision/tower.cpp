@@ -206,6 +206,8 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   struct Pair {
     size_t first, last;
     float score;
+    Beside a, b;  // grey levels beside the first and the last edge
+    float exterior;
   };
   std::vector<Pair> pairs;
   for (size_t i = 0; i + 1 < edges.size(); ++i) {
@@ -238,7 +240,23 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
       const float evidence = std::min(edges[i].length_sum, edges[j].length_sum);
       const float exterior = std::abs(a.left - b.right);
       pairs.push_back(
-          {i, j, evidence / (1.f + exterior / static_cast<float>(params.exterior_grey_scale))});
+          {i, j, evidence / (1.f + exterior / static_cast<float>(params.exterior_grey_scale)), a,
+           b, exterior});
+    }
+  }
+  // The silhouette is the outermost pair: a shading line or shadow boundary on the tower
+  // leaves a strip of tower outside it. When an edge farther out bounds the same surface
+  // (its inner level is the strip's) and the outsides then agree better, the outer pair
+  // ranks first, however much longer the inner line is (a shaded limb fades into the ground).
+  const float same_surface = static_cast<float>(params.min_edge_step);
+  for (Pair& p : pairs) {
+    for (const Pair& q : pairs) {
+      if (&p == &q || q.exterior >= p.exterior) continue;
+      const bool wider_left = q.last == p.last && q.first < p.first &&
+                              std::abs(q.a.right - p.a.left) < same_surface;
+      const bool wider_right = q.first == p.first && q.last > p.last &&
+                               std::abs(q.b.left - p.b.right) < same_surface;
+      if (wider_left || wider_right) p.score = std::min(p.score, 0.99f * q.score);
     }
   }
   std::sort(pairs.begin(), pairs.end(),
