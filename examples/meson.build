@@ -9,3 +9,12 @@ if python3.found()
     args : [fly.full_path(), files('plot_flight.py'), meson.current_build_dir() / 'flight'],
     depends : [fly], suite : 'sim', timeout : 300)
 endif
+
+# A small application reading the meta in a pad probe.
+read_meta = executable('turbinenav-read-meta', 'read_meta.c', dependencies : [meta_dep])
+
+test('examples', find_program('test_examples.sh'),
+  args : [read_meta.full_path(), meson.current_source_dir() / 'pipelines',
+    meson.current_build_dir() / 'examples-out'],
+  depends : [read_meta, gst_plugin], env : gst_test_env, suite : 'gst', timeout : 300,
+  is_parallel : false)

@@ -50,3 +50,8 @@ gst_plugin = shared_module('gstturbinenav',
   cpp_args : ['-DPACKAGE="turbinenav"'],
   install : true,
   install_dir : plugin_dir)
+
+# Tests and examples run against the plugin in the build tree.
+gst_test_env = environment()
+gst_test_env.set('GST_PLUGIN_PATH', meson.current_build_dir())
+gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')

@@ -51,9 +51,6 @@ gst_test_support = static_library('gst-test-support', 'support/gst_frames.cpp',
 gst_support_dep = declare_dependency(link_whole : gst_test_support,
   dependencies : [support_dep, meta_dep, gstcheck_dep, gstvideo_dep,
     dependency('gstreamer-app-1.0')])
-gst_test_env = environment()
-gst_test_env.set('GST_PLUGIN_PATH', meson.project_build_root() / 'gst')
-gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
 gst_tests = {
   'turbinenav-element' : 'gst/test_turbinenav_element.cpp',
   'pipelines' : 'gst/test_pipelines.cpp',
@@ -62,3 +59,8 @@ foreach name, source : gst_tests
   exe = executable('test-' + name, source, dependencies : [gst_support_dep])
   test(name, exe, suite : 'gst', timeout : 300, env : gst_test_env, depends : [gst_plugin])
 endforeach
+
+test('install', find_program('install/test_install.sh'),
+  args : [meson.project_build_root(), meson.project_source_root(),
+    meson.project_build_root() / 'install-stage'],
+  depends : [gst_plugin, meta_lib], suite : 'gst', timeout : 300, is_parallel : false)
