@@ -1,18 +1,16 @@
 #include <gst/gst.h>
 
+#include "turbinenav/gstturbinenav.h"
 #include "turbinenav/gstturbinenavmeta.h"
 #include "turbinenav/gstturbinenavtruthmeta.h"
-#include "turbinenav/gstturbinenav.h"
 #include "turbinesrc/gstturbinesrc.h"
 
-static gboolean
-plugin_init (GstPlugin *plugin)
-{
+static gboolean plugin_init(GstPlugin* plugin) {
   /* Register the metas' API types before any element uses them from a streaming thread. */
-  gst_turbine_nav_meta_get_info ();
-  gst_turbine_nav_truth_meta_get_info ();
-  gboolean ok = GST_ELEMENT_REGISTER (turbinenav, plugin);
-  ok &= GST_ELEMENT_REGISTER (turbinesrc, plugin);
+  gst_turbine_nav_meta_get_info();
+  gst_turbine_nav_truth_meta_get_info();
+  gboolean ok = GST_ELEMENT_REGISTER(turbinenav, plugin);
+  ok &= GST_ELEMENT_REGISTER(turbinesrc, plugin);
   return ok;
 }
 
@@ -20,6 +18,6 @@ plugin_init (GstPlugin *plugin)
 #define PACKAGE "turbinenav"
 #endif
 
-GST_PLUGIN_DEFINE (GST_VERSION_MAJOR, GST_VERSION_MINOR, turbinenav,
-    "Visual navigation of a UAV to a wind turbine's inspection start point", plugin_init,
-    "0.1.0", "LGPL", "turbinenav", "turbinenav source tree")
+GST_PLUGIN_DEFINE(GST_VERSION_MAJOR, GST_VERSION_MINOR, turbinenav,
+                  "Visual navigation of a UAV to a wind turbine's inspection start point",
+                  plugin_init, "0.1.0", "LGPL", "turbinenav", "turbinenav source tree")

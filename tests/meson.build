@@ -64,3 +64,8 @@ test('install', find_program('install/test_install.sh'),
   args : [meson.project_build_root(), meson.project_source_root(),
     meson.project_build_root() / 'install-stage'],
   depends : [gst_plugin, meta_lib], suite : 'gst', timeout : 300, is_parallel : false)
+
+if get_option('benchmarks')
+  executable('bench-element', 'bench/bench_element.cpp',
+    dependencies : [gst_support_dep, dependency('gstreamer-app-1.0')])
+endif

@@ -46,8 +46,8 @@ struct PropertyTable {
     for (std::size_t i = 0; i < n_bools; ++i, ++id)
       g_object_class_install_property(
           klass, id,
-          g_param_spec_boolean(bools[i].name, bools[i].name, bools[i].blurb,
-                               bools[i].ref(defaults), flags));
+          g_param_spec_boolean(bools[i].name, bools[i].name, bools[i].blurb, bools[i].ref(defaults),
+                               flags));
   }
 
   // False when `id` is not one of the table's.
@@ -79,6 +79,6 @@ struct PropertyTable {
 };
 
 // A field of `Owner` as the accessor a FieldSpec stores.
-#define TURBINENAV_FIELD(Owner, type, path) [](Owner & o) -> type& { return o.path; }
+#define TURBINENAV_FIELD(Owner, type, path) [](Owner& o) -> type& { return o.path; }
 
 }  // namespace turbinenav

@@ -7,27 +7,23 @@
 
 #include "scale_transform.h"
 
-GType
-gst_turbine_nav_meta_api_get_type (void)
-{
+GType gst_turbine_nav_meta_api_get_type(void) {
   static GType type = 0;
   /* Tagged like GstVideoRegionOfInterestMeta: video-related, depends on the frame's size and
    * orientation, so converters keep it and scalers transform it. */
-  static const gchar *tags[] = { GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR,
-    GST_META_TAG_VIDEO_ORIENTATION_STR, NULL };
-  if (g_once_init_enter (&type)) {
-    GType t = gst_meta_api_type_register ("GstTurbineNavMetaAPI", tags);
-    g_once_init_leave (&type, t);
+  static const gchar* tags[] = {GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR,
+                                GST_META_TAG_VIDEO_ORIENTATION_STR, NULL};
+  if (g_once_init_enter(&type)) {
+    GType t = gst_meta_api_type_register("GstTurbineNavMetaAPI", tags);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static gboolean
-turbine_nav_meta_init (GstMeta *meta, gpointer params, GstBuffer *buffer)
-{
-  (void) params;
-  (void) buffer;
-  GstTurbineNavMeta *m = (GstTurbineNavMeta *) meta;
+static gboolean turbine_nav_meta_init(GstMeta* meta, gpointer params, GstBuffer* buffer) {
+  (void)params;
+  (void)buffer;
+  GstTurbineNavMeta* m = (GstTurbineNavMeta*)meta;
   const gdouble unknown = NAN;
   m->frame = 0;
   m->flags = GST_TURBINE_NAV_FLAG_NONE;
@@ -48,9 +44,7 @@ turbine_nav_meta_init (GstMeta *meta, gpointer params, GstBuffer *buffer)
   return TRUE;
 }
 
-static void
-scale_meta (GstTurbineNavMeta *m, gdouble sx, gdouble sy, gint width, gint height)
-{
+static void scale_meta(GstTurbineNavMeta* m, gdouble sx, gdouble sy, gint width, gint height) {
   m->width = width;
   m->height = height;
   m->hub_x *= sx;
@@ -66,67 +60,57 @@ scale_meta (GstTurbineNavMeta *m, gdouble sx, gdouble sy, gint width, gint heigh
   /* Blade angles change under an anisotropic scale. */
   if (sx != sy) {
     for (guint i = 0; i < 3; i++) {
-      if (!isfinite (m->blades_deg[i]))
-        continue;
+      if (!isfinite(m->blades_deg[i])) continue;
       const gdouble a = m->blades_deg[i] * G_PI / 180.0;
-      gdouble deg = atan2 (sin (a) * sx, cos (a) * sy) * 180.0 / G_PI;
+      gdouble deg = atan2(sin(a) * sx, cos(a) * sy) * 180.0 / G_PI;
       m->blades_deg[i] = deg < 0.0 ? deg + 360.0 : deg;
     }
   }
 }
 
-static gboolean
-turbine_nav_meta_transform (GstBuffer *dest, GstMeta *meta, GstBuffer *buffer, GQuark type,
-                            gpointer data)
-{
-  (void) buffer;
-  const GstTurbineNavMeta *src = (const GstTurbineNavMeta *) meta;
+static gboolean turbine_nav_meta_transform(GstBuffer* dest, GstMeta* meta, GstBuffer* buffer,
+                                           GQuark type, gpointer data) {
+  (void)buffer;
+  const GstTurbineNavMeta* src = (const GstTurbineNavMeta*)meta;
   gdouble sx = 1.0, sy = 1.0;
   gint width = src->width, height = src->height;
 
-  if (GST_VIDEO_META_TRANSFORM_IS_SCALE (type)) {
-    const GstVideoMetaTransform *trans = data;
-    if (!turbinenav_scale_factors (trans, &sx, &sy))
-      return FALSE;
-    width = GST_VIDEO_INFO_WIDTH (trans->out_info);
-    height = GST_VIDEO_INFO_HEIGHT (trans->out_info);
-  } else if (!GST_META_TRANSFORM_IS_COPY (type)) {
+  if (GST_VIDEO_META_TRANSFORM_IS_SCALE(type)) {
+    const GstVideoMetaTransform* trans = data;
+    if (!turbinenav_scale_factors(trans, &sx, &sy)) return FALSE;
+    width = GST_VIDEO_INFO_WIDTH(trans->out_info);
+    height = GST_VIDEO_INFO_HEIGHT(trans->out_info);
+  } else if (!GST_META_TRANSFORM_IS_COPY(type)) {
     return FALSE; /* an unknown transform: dropping is safer than carrying wrong pixels */
   }
 
-  GstTurbineNavMeta *out = gst_buffer_add_turbine_nav_meta (dest);
-  if (out == NULL)
-    return FALSE;
+  GstTurbineNavMeta* out = gst_buffer_add_turbine_nav_meta(dest);
+  if (out == NULL) return FALSE;
   const GstMeta header = out->meta;
-  memcpy (out, src, sizeof *out);
+  memcpy(out, src, sizeof *out);
   out->meta = header;
   if (sx != 1.0 || sy != 1.0 || width != src->width || height != src->height)
-    scale_meta (out, sx, sy, width, height);
+    scale_meta(out, sx, sy, width, height);
   return TRUE;
 }
 
-const GstMetaInfo *
-gst_turbine_nav_meta_get_info (void)
-{
-  static const GstMetaInfo *info = NULL;
-  if (g_once_init_enter ((GstMetaInfo **) &info)) {
-    const GstMetaInfo *mi = gst_meta_register (GST_TURBINE_NAV_META_API_TYPE, "GstTurbineNavMeta",
-        sizeof (GstTurbineNavMeta), turbine_nav_meta_init, NULL, turbine_nav_meta_transform);
-    g_once_init_leave ((GstMetaInfo **) &info, (GstMetaInfo *) mi);
+const GstMetaInfo* gst_turbine_nav_meta_get_info(void) {
+  static const GstMetaInfo* info = NULL;
+  if (g_once_init_enter((GstMetaInfo**)&info)) {
+    const GstMetaInfo* mi = gst_meta_register(GST_TURBINE_NAV_META_API_TYPE, "GstTurbineNavMeta",
+                                              sizeof(GstTurbineNavMeta), turbine_nav_meta_init,
+                                              NULL, turbine_nav_meta_transform);
+    g_once_init_leave((GstMetaInfo**)&info, (GstMetaInfo*)mi);
   }
   return info;
 }
 
-GstTurbineNavMeta *
-gst_buffer_add_turbine_nav_meta (GstBuffer *buffer)
-{
-  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
-  return (GstTurbineNavMeta *) gst_buffer_add_meta (buffer, GST_TURBINE_NAV_META_INFO, NULL);
+GstTurbineNavMeta* gst_buffer_add_turbine_nav_meta(GstBuffer* buffer) {
+  g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
+  return (GstTurbineNavMeta*)gst_buffer_add_meta(buffer, GST_TURBINE_NAV_META_INFO, NULL);
 }
 
-const gchar *
-gst_turbine_nav_task_to_string (GstTurbineNavTask task)
-{
+const gchar* gst_turbine_nav_task_to_string(GstTurbineNavTask task) {
   switch (task) {
     case GST_TURBINE_NAV_TASK_SEARCH:
       return "SEARCH";
@@ -142,9 +126,7 @@ gst_turbine_nav_task_to_string (GstTurbineNavTask task)
   return "UNKNOWN";
 }
 
-gboolean
-gst_turbine_nav_meta_translates (const GstTurbineNavMeta *meta)
-{
-  g_return_val_if_fail (meta != NULL, FALSE);
+gboolean gst_turbine_nav_meta_translates(const GstTurbineNavMeta* meta) {
+  g_return_val_if_fail(meta != NULL, FALSE);
   return meta->cmd_forward != 0.0 || meta->cmd_right != 0.0 || meta->cmd_down != 0.0;
 }

@@ -7,25 +7,21 @@
 
 #include "scale_transform.h"
 
-GType
-gst_turbine_nav_truth_meta_api_get_type (void)
-{
+GType gst_turbine_nav_truth_meta_api_get_type(void) {
   static GType type = 0;
-  static const gchar *tags[] = { GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR,
-    GST_META_TAG_VIDEO_ORIENTATION_STR, NULL };
-  if (g_once_init_enter (&type)) {
-    GType t = gst_meta_api_type_register ("GstTurbineNavTruthMetaAPI", tags);
-    g_once_init_leave (&type, t);
+  static const gchar* tags[] = {GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR,
+                                GST_META_TAG_VIDEO_ORIENTATION_STR, NULL};
+  if (g_once_init_enter(&type)) {
+    GType t = gst_meta_api_type_register("GstTurbineNavTruthMetaAPI", tags);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static gboolean
-truth_meta_init (GstMeta *meta, gpointer params, GstBuffer *buffer)
-{
-  (void) params;
-  (void) buffer;
-  GstTurbineNavTruthMeta *m = (GstTurbineNavTruthMeta *) meta;
+static gboolean truth_meta_init(GstMeta* meta, gpointer params, GstBuffer* buffer) {
+  (void)params;
+  (void)buffer;
+  GstTurbineNavTruthMeta* m = (GstTurbineNavTruthMeta*)meta;
   const gdouble unknown = NAN;
   m->frame = 0;
   m->width = m->height = 0;
@@ -37,28 +33,24 @@ truth_meta_init (GstMeta *meta, gpointer params, GstBuffer *buffer)
   return TRUE;
 }
 
-static gboolean
-truth_meta_transform (GstBuffer *dest, GstMeta *meta, GstBuffer *buffer, GQuark type,
-                      gpointer data)
-{
-  (void) buffer;
-  const GstTurbineNavTruthMeta *src = (const GstTurbineNavTruthMeta *) meta;
+static gboolean truth_meta_transform(GstBuffer* dest, GstMeta* meta, GstBuffer* buffer, GQuark type,
+                                     gpointer data) {
+  (void)buffer;
+  const GstTurbineNavTruthMeta* src = (const GstTurbineNavTruthMeta*)meta;
   gdouble sx = 1.0, sy = 1.0;
   gint width = src->width, height = src->height;
-  if (GST_VIDEO_META_TRANSFORM_IS_SCALE (type)) {
-    const GstVideoMetaTransform *trans = data;
-    if (!turbinenav_scale_factors (trans, &sx, &sy))
-      return FALSE;
-    width = GST_VIDEO_INFO_WIDTH (trans->out_info);
-    height = GST_VIDEO_INFO_HEIGHT (trans->out_info);
-  } else if (!GST_META_TRANSFORM_IS_COPY (type)) {
+  if (GST_VIDEO_META_TRANSFORM_IS_SCALE(type)) {
+    const GstVideoMetaTransform* trans = data;
+    if (!turbinenav_scale_factors(trans, &sx, &sy)) return FALSE;
+    width = GST_VIDEO_INFO_WIDTH(trans->out_info);
+    height = GST_VIDEO_INFO_HEIGHT(trans->out_info);
+  } else if (!GST_META_TRANSFORM_IS_COPY(type)) {
     return FALSE;
   }
-  GstTurbineNavTruthMeta *out = gst_buffer_add_turbine_nav_truth_meta (dest);
-  if (out == NULL)
-    return FALSE;
+  GstTurbineNavTruthMeta* out = gst_buffer_add_turbine_nav_truth_meta(dest);
+  if (out == NULL) return FALSE;
   const GstMeta header = out->meta;
-  memcpy (out, src, sizeof *out);
+  memcpy(out, src, sizeof *out);
   out->meta = header;
   out->width = width;
   out->height = height;
@@ -69,23 +61,19 @@ truth_meta_transform (GstBuffer *dest, GstMeta *meta, GstBuffer *buffer, GQuark 
   return TRUE;
 }
 
-const GstMetaInfo *
-gst_turbine_nav_truth_meta_get_info (void)
-{
-  static const GstMetaInfo *info = NULL;
-  if (g_once_init_enter ((GstMetaInfo **) &info)) {
-    const GstMetaInfo *mi = gst_meta_register (GST_TURBINE_NAV_TRUTH_META_API_TYPE,
-        "GstTurbineNavTruthMeta", sizeof (GstTurbineNavTruthMeta), truth_meta_init, NULL,
-        truth_meta_transform);
-    g_once_init_leave ((GstMetaInfo **) &info, (GstMetaInfo *) mi);
+const GstMetaInfo* gst_turbine_nav_truth_meta_get_info(void) {
+  static const GstMetaInfo* info = NULL;
+  if (g_once_init_enter((GstMetaInfo**)&info)) {
+    const GstMetaInfo* mi = gst_meta_register(
+        GST_TURBINE_NAV_TRUTH_META_API_TYPE, "GstTurbineNavTruthMeta",
+        sizeof(GstTurbineNavTruthMeta), truth_meta_init, NULL, truth_meta_transform);
+    g_once_init_leave((GstMetaInfo**)&info, (GstMetaInfo*)mi);
   }
   return info;
 }
 
-GstTurbineNavTruthMeta *
-gst_buffer_add_turbine_nav_truth_meta (GstBuffer *buffer)
-{
-  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
-  return (GstTurbineNavTruthMeta *) gst_buffer_add_meta (buffer, GST_TURBINE_NAV_TRUTH_META_INFO,
-      NULL);
+GstTurbineNavTruthMeta* gst_buffer_add_turbine_nav_truth_meta(GstBuffer* buffer) {
+  g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
+  return (GstTurbineNavTruthMeta*)gst_buffer_add_meta(buffer, GST_TURBINE_NAV_TRUTH_META_INFO,
+                                                      NULL);
 }

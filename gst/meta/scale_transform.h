@@ -7,7 +7,7 @@
 G_BEGIN_DECLS
 
 /* Output pixels per input pixel along x and y; FALSE when the sizes are unusable. */
-gboolean turbinenav_scale_factors (const GstVideoMetaTransform *trans, gdouble *sx, gdouble *sy);
+gboolean turbinenav_scale_factors(const GstVideoMetaTransform* trans, gdouble* sx, gdouble* sy);
 
 G_END_DECLS
 

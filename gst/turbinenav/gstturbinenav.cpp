@@ -51,7 +51,7 @@
 #include "turbinenav/nav/telemetry.hpp"
 #include "turbinenav/video/grey_view.hpp"
 
-GST_DEBUG_CATEGORY_STATIC (gst_turbine_nav_debug);
+GST_DEBUG_CATEGORY_STATIC(gst_turbine_nav_debug);
 #define GST_CAT_DEFAULT gst_turbine_nav_debug
 
 #define DEFAULT_PROP_TELEMETRY_LOCATION NULL
@@ -96,30 +96,52 @@ struct NavState {
   bool warned_stale_attitude = false;
 };
 
-bool pixel_format (GstVideoFormat f, PixelFormat& out)
-{
+bool pixel_format(GstVideoFormat f, PixelFormat& out) {
   switch (f) {
-    case GST_VIDEO_FORMAT_GRAY8: out = PixelFormat::kGray8; return true;
-    case GST_VIDEO_FORMAT_I420: out = PixelFormat::kI420; return true;
-    case GST_VIDEO_FORMAT_NV12: out = PixelFormat::kNV12; return true;
-    case GST_VIDEO_FORMAT_BGR: out = PixelFormat::kBGR; return true;
-    case GST_VIDEO_FORMAT_RGB: out = PixelFormat::kRGB; return true;
-    case GST_VIDEO_FORMAT_BGRx: out = PixelFormat::kBGRx; return true;
-    case GST_VIDEO_FORMAT_RGBx: out = PixelFormat::kRGBx; return true;
-    case GST_VIDEO_FORMAT_BGRA: out = PixelFormat::kBGRA; return true;
-    case GST_VIDEO_FORMAT_RGBA: out = PixelFormat::kRGBA; return true;
-    default: return false;
+    case GST_VIDEO_FORMAT_GRAY8:
+      out = PixelFormat::kGray8;
+      return true;
+    case GST_VIDEO_FORMAT_I420:
+      out = PixelFormat::kI420;
+      return true;
+    case GST_VIDEO_FORMAT_NV12:
+      out = PixelFormat::kNV12;
+      return true;
+    case GST_VIDEO_FORMAT_BGR:
+      out = PixelFormat::kBGR;
+      return true;
+    case GST_VIDEO_FORMAT_RGB:
+      out = PixelFormat::kRGB;
+      return true;
+    case GST_VIDEO_FORMAT_BGRx:
+      out = PixelFormat::kBGRx;
+      return true;
+    case GST_VIDEO_FORMAT_RGBx:
+      out = PixelFormat::kRGBx;
+      return true;
+    case GST_VIDEO_FORMAT_BGRA:
+      out = PixelFormat::kBGRA;
+      return true;
+    case GST_VIDEO_FORMAT_RGBA:
+      out = PixelFormat::kRGBA;
+      return true;
+    default:
+      return false;
   }
 }
 
-GstTurbineNavTask meta_task (Task t)
-{
+GstTurbineNavTask meta_task(Task t) {
   switch (t) {
-    case Task::kSearch: return GST_TURBINE_NAV_TASK_SEARCH;
-    case Task::kT1: return GST_TURBINE_NAV_TASK_T1;
-    case Task::kT2: return GST_TURBINE_NAV_TASK_T2;
-    case Task::kT3: return GST_TURBINE_NAV_TASK_T3;
-    case Task::kArrived: return GST_TURBINE_NAV_TASK_ARRIVED;
+    case Task::kSearch:
+      return GST_TURBINE_NAV_TASK_SEARCH;
+    case Task::kT1:
+      return GST_TURBINE_NAV_TASK_T1;
+    case Task::kT2:
+      return GST_TURBINE_NAV_TASK_T2;
+    case Task::kT3:
+      return GST_TURBINE_NAV_TASK_T3;
+    case Task::kArrived:
+      return GST_TURBINE_NAV_TASK_ARRIVED;
   }
   return GST_TURBINE_NAV_TASK_SEARCH;
 }
@@ -128,102 +150,91 @@ GstTurbineNavTask meta_task (Task t)
 
 struct _GstTurbineNav {
   GstVideoFilter parent;
-  NavState *state;
+  NavState* state;
 };
 
 #define VIDEO_FORMATS "{ GRAY8, I420, NV12, BGR, RGB, BGRx, RGBx, BGRA, RGBA }"
 
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink", GST_PAD_SINK,
-    GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src", GST_PAD_SRC,
-    GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE(
+    "sink", GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(VIDEO_FORMATS)));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
+    "src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(VIDEO_FORMATS)));
 
 #define gst_turbine_nav_parent_class parent_class
-G_DEFINE_TYPE (GstTurbineNav, gst_turbine_nav, GST_TYPE_VIDEO_FILTER);
-GST_ELEMENT_REGISTER_DEFINE (turbinenav, "turbinenav", GST_RANK_NONE, GST_TYPE_TURBINE_NAV);
+G_DEFINE_TYPE(GstTurbineNav, gst_turbine_nav, GST_TYPE_VIDEO_FILTER);
+GST_ELEMENT_REGISTER_DEFINE(turbinenav, "turbinenav", GST_RANK_NONE, GST_TYPE_TURBINE_NAV);
 
-#define GST_TYPE_TURBINE_NAV_UPDATES (gst_turbine_nav_updates_get_type ())
-static GType
-gst_turbine_nav_updates_get_type (void)
-{
+#define GST_TYPE_TURBINE_NAV_UPDATES (gst_turbine_nav_updates_get_type())
+static GType gst_turbine_nav_updates_get_type(void) {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_TURBINE_NAV_UPDATES_NONE, "Never post a message", "none"},
-    {GST_TURBINE_NAV_UPDATES_ON_CHANGE,
-        "Post when the task, the detection or the track changes", "on-change"},
-    {GST_TURBINE_NAV_UPDATES_EVERY_FRAME, "Post a message for every frame", "every-frame"},
-    {0, NULL, NULL},
+      {GST_TURBINE_NAV_UPDATES_NONE, "Never post a message", "none"},
+      {GST_TURBINE_NAV_UPDATES_ON_CHANGE, "Post when the task, the detection or the track changes",
+       "on-change"},
+      {GST_TURBINE_NAV_UPDATES_EVERY_FRAME, "Post a message for every frame", "every-frame"},
+      {0, NULL, NULL},
   };
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstTurbineNavUpdates", values);
-    g_once_init_leave (&type, t);
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstTurbineNavUpdates", values);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static void
-gst_turbine_nav_set_property (GObject *object, guint prop_id, const GValue *value,
-    GParamSpec *pspec)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (object);
-  ElementSettings &s = self->state->settings;
+static void gst_turbine_nav_set_property(GObject* object, guint prop_id, const GValue* value,
+                                         GParamSpec* pspec) {
+  GstTurbineNav* self = GST_TURBINE_NAV(object);
+  ElementSettings& s = self->state->settings;
 
-  GST_OBJECT_LOCK (self);
+  GST_OBJECT_LOCK(self);
   if (prop_id == PROP_TELEMETRY_LOCATION) {
-    const gchar *path = g_value_get_string (value);
+    const gchar* path = g_value_get_string(value);
     s.telemetry_location = path ? path : "";
   } else if (prop_id == PROP_UPDATES) {
-    s.updates = static_cast<Updates> (g_value_get_enum (value));
-  } else if (!kElementProperties.set (s, PROP_TABLE, prop_id, value)) {
-    GST_OBJECT_UNLOCK (self);
-    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    s.updates = static_cast<Updates>(g_value_get_enum(value));
+  } else if (!kElementProperties.set(s, PROP_TABLE, prop_id, value)) {
+    GST_OBJECT_UNLOCK(self);
+    G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
     return;
   }
   self->state->settings_changed = true;
-  GST_OBJECT_UNLOCK (self);
+  GST_OBJECT_UNLOCK(self);
 }
 
-static void
-gst_turbine_nav_get_property (GObject *object, guint prop_id, GValue *value, GParamSpec *pspec)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (object);
-  ElementSettings &s = self->state->settings;
+static void gst_turbine_nav_get_property(GObject* object, guint prop_id, GValue* value,
+                                         GParamSpec* pspec) {
+  GstTurbineNav* self = GST_TURBINE_NAV(object);
+  ElementSettings& s = self->state->settings;
 
-  GST_OBJECT_LOCK (self);
+  GST_OBJECT_LOCK(self);
   if (prop_id == PROP_TELEMETRY_LOCATION) {
-    g_value_set_string (value, s.telemetry_location.empty () ? NULL : s.telemetry_location.c_str ());
+    g_value_set_string(value, s.telemetry_location.empty() ? NULL : s.telemetry_location.c_str());
   } else if (prop_id == PROP_UPDATES) {
-    g_value_set_enum (value, static_cast<gint> (s.updates));
-  } else if (!kElementProperties.get (s, PROP_TABLE, prop_id, value)) {
-    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    g_value_set_enum(value, static_cast<gint>(s.updates));
+  } else if (!kElementProperties.get(s, PROP_TABLE, prop_id, value)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
   }
-  GST_OBJECT_UNLOCK (self);
+  GST_OBJECT_UNLOCK(self);
 }
 
-static void
-close_telemetry (NavState &st)
-{
-  if (st.telemetry)
-    fclose (st.telemetry);
+static void close_telemetry(NavState& st) {
+  if (st.telemetry) fclose(st.telemetry);
   st.telemetry = nullptr;
-  st.telemetry_path.clear ();
+  st.telemetry_path.clear();
 }
 
 /* Opens (or re-opens, after the property changed) the telemetry file. */
-static gboolean
-ensure_telemetry (GstTurbineNav *self)
-{
-  NavState &st = *self->state;
-  const std::string &want = st.active.telemetry_location;
-  if (want == st.telemetry_path && (st.telemetry != nullptr || want.empty ()))
-    return TRUE;
-  close_telemetry (st);
-  if (want.empty ())
-    return TRUE;
-  st.telemetry = fopen (want.c_str (), "w");
+static gboolean ensure_telemetry(GstTurbineNav* self) {
+  NavState& st = *self->state;
+  const std::string& want = st.active.telemetry_location;
+  if (want == st.telemetry_path && (st.telemetry != nullptr || want.empty())) return TRUE;
+  close_telemetry(st);
+  if (want.empty()) return TRUE;
+  st.telemetry = fopen(want.c_str(), "w");
   if (st.telemetry == nullptr) {
-    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE,
-        ("Could not open telemetry file \"%s\" for writing.", want.c_str ()), GST_ERROR_SYSTEM);
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
+                      ("Could not open telemetry file \"%s\" for writing.", want.c_str()),
+                      GST_ERROR_SYSTEM);
     return FALSE;
   }
   st.telemetry_path = want;
@@ -231,21 +242,19 @@ ensure_telemetry (GstTurbineNav *self)
 }
 
 /* Takes the user's latest settings; returns the camera roll and pitch for this frame. */
-static void
-take_settings (GstTurbineNav *self, double &roll_deg, double &pitch_deg)
-{
-  NavState &st = *self->state;
+static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_deg) {
+  NavState& st = *self->state;
   bool stale = false;
-  GST_OBJECT_LOCK (self);
+  GST_OBJECT_LOCK(self);
   if (st.settings_changed) {
     st.active = st.settings;
-    st.navigator.set_params (st.active.nav);
+    st.navigator.set_params(st.active.nav);
     st.settings_changed = false;
   }
   roll_deg = st.active.mount_roll_deg;
   pitch_deg = st.active.mount_pitch_deg;
   if (!st.active.gimbal && st.attitude_us != 0) {
-    const double age_s = (g_get_monotonic_time () - st.attitude_us) / 1e6;
+    const double age_s = (g_get_monotonic_time() - st.attitude_us) / 1e6;
     if (age_s <= st.active.attitude_timeout_s) {
       roll_deg += st.vehicle_roll_deg;
       pitch_deg += st.vehicle_pitch_deg;
@@ -253,60 +262,56 @@ take_settings (GstTurbineNav *self, double &roll_deg, double &pitch_deg)
       stale = true;
     }
   }
-  GST_OBJECT_UNLOCK (self);
+  GST_OBJECT_UNLOCK(self);
   if (stale && !st.warned_stale_attitude)
-    GST_WARNING_OBJECT (self, "vehicle attitude is stale; searching as if level");
+    GST_WARNING_OBJECT(self, "vehicle attitude is stale; searching as if level");
   st.warned_stale_attitude = stale;
 }
 
 /* Frame time in seconds from the buffer's running time; frames without a timestamp get one
  * frame duration (from the caps, else 1/30 s) after the previous. */
-static double
-frame_time_s (GstTurbineNav *self, GstBuffer *buf)
-{
-  GstBaseTransform *trans = GST_BASE_TRANSFORM (self);
-  NavState &st = *self->state;
-  const GstClockTime pts = GST_BUFFER_PTS (buf);
-  if (GST_CLOCK_TIME_IS_VALID (pts)) {
-    const GstClockTime rt = gst_segment_to_running_time (&trans->segment, GST_FORMAT_TIME, pts);
-    if (GST_CLOCK_TIME_IS_VALID (rt))
-      return rt / 1e9;
+static double frame_time_s(GstTurbineNav* self, GstBuffer* buf) {
+  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
+  NavState& st = *self->state;
+  const GstClockTime pts = GST_BUFFER_PTS(buf);
+  if (GST_CLOCK_TIME_IS_VALID(pts)) {
+    const GstClockTime rt = gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, pts);
+    if (GST_CLOCK_TIME_IS_VALID(rt)) return rt / 1e9;
   }
-  const GstVideoInfo *info = &GST_VIDEO_FILTER (self)->in_info;
-  const double dt = info->fps_n > 0 && info->fps_d > 0 ? (double) info->fps_d / info->fps_n : 1.0 / 30;
-  return std::isfinite (st.last_time_s) ? st.last_time_s + dt : 0.0;
+  const GstVideoInfo* info = &GST_VIDEO_FILTER(self)->in_info;
+  const double dt =
+      info->fps_n > 0 && info->fps_d > 0 ? (double)info->fps_d / info->fps_n : 1.0 / 30;
+  return std::isfinite(st.last_time_s) ? st.last_time_s + dt : 0.0;
 }
 
-static void
-fill_meta (GstTurbineNavMeta *m, const NavFrame &f, guint64 frame, int width, int height,
-    double proc_ms)
-{
+static void fill_meta(GstTurbineNavMeta* m, const NavFrame& f, guint64 frame, int width, int height,
+                      double proc_ms) {
   m->frame = frame;
-  m->flags = (f.detected ? GST_TURBINE_NAV_FLAG_DETECTED : 0)
-      | (f.tracking () ? GST_TURBINE_NAV_FLAG_TRACKING : 0)
-      | (f.fresh ? GST_TURBINE_NAV_FLAG_FRESH : 0)
-      | (f.track == TrackState::kCoasting ? GST_TURBINE_NAV_FLAG_COASTING : 0);
+  m->flags = (f.detected ? GST_TURBINE_NAV_FLAG_DETECTED : 0) |
+             (f.tracking() ? GST_TURBINE_NAV_FLAG_TRACKING : 0) |
+             (f.fresh ? GST_TURBINE_NAV_FLAG_FRESH : 0) |
+             (f.track == TrackState::kCoasting ? GST_TURBINE_NAV_FLAG_COASTING : 0);
   m->width = width;
   m->height = height;
-  m->hub_x = f.hub.x ();
-  m->hub_y = f.hub.y ();
-  m->hub_cov_xx = f.hub_covariance (0, 0);
-  m->hub_cov_xy = f.hub_covariance (0, 1);
-  m->hub_cov_yy = f.hub_covariance (1, 1);
-  m->hub_measured_x = f.hub_measured.x ();
-  m->hub_measured_y = f.hub_measured.y ();
-  m->tower_top_x = f.tower_top.x ();
-  m->tower_top_y = f.tower_top.y ();
+  m->hub_x = f.hub.x();
+  m->hub_y = f.hub.y();
+  m->hub_cov_xx = f.hub_covariance(0, 0);
+  m->hub_cov_xy = f.hub_covariance(0, 1);
+  m->hub_cov_yy = f.hub_covariance(1, 1);
+  m->hub_measured_x = f.hub_measured.x();
+  m->hub_measured_y = f.hub_measured.y();
+  m->tower_top_x = f.tower_top.x();
+  m->tower_top_y = f.tower_top.y();
   m->tower_width_px = f.tower_width_px;
   m->distance_m = f.distance_m;
   m->distance_sigma_m = f.distance_sigma_m;
   m->yaw_deg = f.yaw_deg;
   m->yaw_sigma_deg = f.yaw_sigma_deg;
-  m->n_blades = static_cast<guint> (f.blade_count);
+  m->n_blades = static_cast<guint>(f.blade_count);
   for (int i = 0; i < 3; i++)
     m->blades_deg[i] = i < f.blade_count ? f.blades_deg[i] : NAN;
   m->rotor_phase_deg = f.rotor_phase_deg;
-  m->task = meta_task (f.task);
+  m->task = meta_task(f.task);
   m->cmd_forward = f.command.forward;
   m->cmd_right = f.command.right;
   m->cmd_down = f.command.down;
@@ -314,300 +319,280 @@ fill_meta (GstTurbineNavMeta *m, const NavFrame &f, guint64 frame, int width, in
   m->proc_ms = proc_ms;
 }
 
-static void
-add_hub_roi (GstBuffer *buf, const NavFrame &f, int width, int height)
-{
-  if (!f.tracking () || !f.hub.allFinite ())
-    return;
-  const double sigma = std::sqrt (std::max (f.hub_covariance (0, 0), f.hub_covariance (1, 1)));
-  const double half = std::clamp (3.0 * (std::isfinite (sigma) ? sigma : 0.0), 4.0,
-      0.25 * std::max (width, height));
-  const double x0 = std::clamp (f.hub.x () - half, 0.0, width - 1.0);
-  const double y0 = std::clamp (f.hub.y () - half, 0.0, height - 1.0);
-  const double x1 = std::clamp (f.hub.x () + half, 0.0, width - 1.0);
-  const double y1 = std::clamp (f.hub.y () + half, 0.0, height - 1.0);
-  if (x1 <= x0 || y1 <= y0)
-    return;
-  GstVideoRegionOfInterestMeta *roi = gst_buffer_add_video_region_of_interest_meta (buf,
-      "turbine-hub", (guint) x0, (guint) y0, (guint) std::ceil (x1 - x0),
-      (guint) std::ceil (y1 - y0));
-  gst_video_region_of_interest_meta_add_param (roi, gst_structure_new ("turbinenav",
-      "distance_m", G_TYPE_DOUBLE, f.distance_m, "yaw_deg", G_TYPE_DOUBLE, f.yaw_deg,
-      "task", G_TYPE_STRING, to_string (f.task), NULL));
+static void add_hub_roi(GstBuffer* buf, const NavFrame& f, int width, int height) {
+  if (!f.tracking() || !f.hub.allFinite()) return;
+  const double sigma = std::sqrt(std::max(f.hub_covariance(0, 0), f.hub_covariance(1, 1)));
+  const double half =
+      std::clamp(3.0 * (std::isfinite(sigma) ? sigma : 0.0), 4.0, 0.25 * std::max(width, height));
+  const double x0 = std::clamp(f.hub.x() - half, 0.0, width - 1.0);
+  const double y0 = std::clamp(f.hub.y() - half, 0.0, height - 1.0);
+  const double x1 = std::clamp(f.hub.x() + half, 0.0, width - 1.0);
+  const double y1 = std::clamp(f.hub.y() + half, 0.0, height - 1.0);
+  if (x1 <= x0 || y1 <= y0) return;
+  GstVideoRegionOfInterestMeta* roi = gst_buffer_add_video_region_of_interest_meta(
+      buf, "turbine-hub", (guint)x0, (guint)y0, (guint)std::ceil(x1 - x0),
+      (guint)std::ceil(y1 - y0));
+  gst_video_region_of_interest_meta_add_param(
+      roi,
+      gst_structure_new("turbinenav", "distance_m", G_TYPE_DOUBLE, f.distance_m, "yaw_deg",
+                        G_TYPE_DOUBLE, f.yaw_deg, "task", G_TYPE_STRING, to_string(f.task), NULL));
 }
 
-static void
-set_point (GstStructure *s, const char *name, double x, double y)
-{
+static void set_point(GstStructure* s, const char* name, double x, double y) {
   GValue array = G_VALUE_INIT, v = G_VALUE_INIT;
-  gst_value_array_init (&array, 2);
-  g_value_init (&v, G_TYPE_DOUBLE);
-  g_value_set_double (&v, x);
-  gst_value_array_append_value (&array, &v);
-  g_value_set_double (&v, y);
-  gst_value_array_append_value (&array, &v);
-  gst_structure_take_value (s, name, &array);
-  g_value_unset (&v);
+  gst_value_array_init(&array, 2);
+  g_value_init(&v, G_TYPE_DOUBLE);
+  g_value_set_double(&v, x);
+  gst_value_array_append_value(&array, &v);
+  g_value_set_double(&v, y);
+  gst_value_array_append_value(&array, &v);
+  gst_structure_take_value(s, name, &array);
+  g_value_unset(&v);
 }
 
 /* The telemetry's fields as a bus message (NaN where the JSON has null). */
-static void
-post_message (GstTurbineNav *self, const NavFrame &f, guint64 frame, GstClockTime pts,
-    double proc_ms)
-{
-  GstStructure *cmd = gst_structure_new ("cmd", "forward", G_TYPE_DOUBLE, f.command.forward,
-      "right", G_TYPE_DOUBLE, f.command.right, "down", G_TYPE_DOUBLE, f.command.down,
-      "yaw_rate", G_TYPE_DOUBLE, f.command.yaw_rate, NULL);
-  GstStructure *s = gst_structure_new ("turbinenav", "frame", G_TYPE_UINT64, frame, "pts",
-      G_TYPE_UINT64, pts, "detected", G_TYPE_BOOLEAN, f.detected, "tracking", G_TYPE_BOOLEAN,
-      f.tracking (), "fresh", G_TYPE_BOOLEAN, f.fresh, "tower_width_px", G_TYPE_DOUBLE,
-      f.tower_width_px, "distance_m", G_TYPE_DOUBLE, f.distance_m, "yaw_deg", G_TYPE_DOUBLE,
-      f.yaw_deg, "task", G_TYPE_STRING, to_string (f.task), "proc_ms", G_TYPE_DOUBLE, proc_ms,
-      NULL);
-  set_point (s, "hub", f.hub.x (), f.hub.y ());
-  set_point (s, "hub_measured", f.hub_measured.x (), f.hub_measured.y ());
-  set_point (s, "tower_top", f.tower_top.x (), f.tower_top.y ());
+static void post_message(GstTurbineNav* self, const NavFrame& f, guint64 frame, GstClockTime pts,
+                         double proc_ms) {
+  GstStructure* cmd = gst_structure_new(
+      "cmd", "forward", G_TYPE_DOUBLE, f.command.forward, "right", G_TYPE_DOUBLE, f.command.right,
+      "down", G_TYPE_DOUBLE, f.command.down, "yaw_rate", G_TYPE_DOUBLE, f.command.yaw_rate, NULL);
+  GstStructure* s = gst_structure_new(
+      "turbinenav", "frame", G_TYPE_UINT64, frame, "pts", G_TYPE_UINT64, pts, "detected",
+      G_TYPE_BOOLEAN, f.detected, "tracking", G_TYPE_BOOLEAN, f.tracking(), "fresh", G_TYPE_BOOLEAN,
+      f.fresh, "tower_width_px", G_TYPE_DOUBLE, f.tower_width_px, "distance_m", G_TYPE_DOUBLE,
+      f.distance_m, "yaw_deg", G_TYPE_DOUBLE, f.yaw_deg, "task", G_TYPE_STRING, to_string(f.task),
+      "proc_ms", G_TYPE_DOUBLE, proc_ms, NULL);
+  set_point(s, "hub", f.hub.x(), f.hub.y());
+  set_point(s, "hub_measured", f.hub_measured.x(), f.hub_measured.y());
+  set_point(s, "tower_top", f.tower_top.x(), f.tower_top.y());
   GValue blades = G_VALUE_INIT, v = G_VALUE_INIT;
-  gst_value_array_init (&blades, 3);
-  g_value_init (&v, G_TYPE_DOUBLE);
+  gst_value_array_init(&blades, 3);
+  g_value_init(&v, G_TYPE_DOUBLE);
   for (int i = 0; i < 3; i++) {
-    g_value_set_double (&v, i < f.blade_count ? f.blades_deg[i] : NAN);
-    gst_value_array_append_value (&blades, &v);
+    g_value_set_double(&v, i < f.blade_count ? f.blades_deg[i] : NAN);
+    gst_value_array_append_value(&blades, &v);
   }
-  g_value_unset (&v);
-  gst_structure_take_value (s, "blades_deg", &blades);
-  gst_structure_set (s, "cmd", GST_TYPE_STRUCTURE, cmd, NULL);
-  gst_structure_free (cmd);
-  gst_element_post_message (GST_ELEMENT (self), gst_message_new_element (GST_OBJECT (self), s));
+  g_value_unset(&v);
+  gst_structure_take_value(s, "blades_deg", &blades);
+  gst_structure_set(s, "cmd", GST_TYPE_STRUCTURE, cmd, NULL);
+  gst_structure_free(cmd);
+  gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
 }
 
-static bool
-should_post (NavState &st, const NavFrame &f)
-{
+static bool should_post(NavState& st, const NavFrame& f) {
   switch (st.active.updates) {
     case Updates::kNone:
       return false;
     case Updates::kEveryFrame:
       break;
     case Updates::kOnChange:
-      if (st.have_posted && st.posted_task == f.task && st.posted_detected == f.detected
-          && st.posted_tracking == f.tracking ())
+      if (st.have_posted && st.posted_task == f.task && st.posted_detected == f.detected &&
+          st.posted_tracking == f.tracking())
         return false;
       break;
   }
   st.have_posted = true;
   st.posted_task = f.task;
   st.posted_detected = f.detected;
-  st.posted_tracking = f.tracking ();
+  st.posted_tracking = f.tracking();
   return true;
 }
 
-static GstFlowReturn
-gst_turbine_nav_transform_frame_ip (GstVideoFilter *filter, GstVideoFrame *frame)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (filter);
-  NavState &st = *self->state;
-  const auto start = std::chrono::steady_clock::now ();
+static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
+                                                        GstVideoFrame* frame) {
+  GstTurbineNav* self = GST_TURBINE_NAV(filter);
+  NavState& st = *self->state;
+  const auto start = std::chrono::steady_clock::now();
 
   double roll_deg = 0.0, pitch_deg = 0.0;
-  take_settings (self, roll_deg, pitch_deg);
-  if (!ensure_telemetry (self))
-    return GST_FLOW_ERROR;
+  take_settings(self, roll_deg, pitch_deg);
+  if (!ensure_telemetry(self)) return GST_FLOW_ERROR;
 
   PixelFormat format;
-  if (!pixel_format (GST_VIDEO_FRAME_FORMAT (frame), format)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, ("Unsupported video format %s.",
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))), (NULL));
+  if (!pixel_format(GST_VIDEO_FRAME_FORMAT(frame), format)) {
+    GST_ELEMENT_ERROR(
+        self, STREAM, FORMAT,
+        ("Unsupported video format %s.", gst_video_format_to_string(GST_VIDEO_FRAME_FORMAT(frame))),
+        (NULL));
     return GST_FLOW_NOT_NEGOTIATED;
   }
-  const int width = GST_VIDEO_FRAME_WIDTH (frame);
-  const int height = GST_VIDEO_FRAME_HEIGHT (frame);
-  GstBuffer *buf = frame->buffer;
+  const int width = GST_VIDEO_FRAME_WIDTH(frame);
+  const int height = GST_VIDEO_FRAME_HEIGHT(frame);
+  GstBuffer* buf = frame->buffer;
 
-  double time_s = frame_time_s (self, buf);
-  if (std::isfinite (st.last_time_s) && time_s < st.last_time_s) {
-    GST_DEBUG_OBJECT (self, "time went back from %.3f to %.3f s: starting over", st.last_time_s,
-        time_s);
-    st.navigator.reset ();
+  double time_s = frame_time_s(self, buf);
+  if (std::isfinite(st.last_time_s) && time_s < st.last_time_s) {
+    GST_DEBUG_OBJECT(self, "time went back from %.3f to %.3f s: starting over", st.last_time_s,
+                     time_s);
+    st.navigator.reset();
   }
   st.last_time_s = time_s;
 
-  const Intrinsics camera = st.active.camera (width, height);
-  const cv::Mat grey = grey_view (format, width, height,
-      static_cast<const std::uint8_t *> (GST_VIDEO_FRAME_PLANE_DATA (frame, 0)),
-      GST_VIDEO_FRAME_PLANE_STRIDE (frame, 0), st.scratch);
-  const NavFrame &f = st.navigator.process (grey, time_s, roll_deg, pitch_deg, camera);
+  const Intrinsics camera = st.active.camera(width, height);
+  const cv::Mat grey = grey_view(
+      format, width, height, static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)),
+      GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch);
+  const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera);
 
   if (st.active.overlay) {
-    std::uint8_t *planes[3] = {nullptr, nullptr, nullptr};
+    std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
     std::size_t strides[3] = {0, 0, 0};
-    for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES (frame) && i < 3; i++) {
-      planes[i] = static_cast<std::uint8_t *> (GST_VIDEO_FRAME_PLANE_DATA (frame, i));
-      strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, i);
+    for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(frame) && i < 3; i++) {
+      planes[i] = static_cast<std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
+      strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
     }
-    Canvas canvas (format, width, height, planes, strides);
-    draw_overlay (canvas, f, st.navigator.detection (), st.active.nav.guidance, camera.fx);
+    Canvas canvas(format, width, height, planes, strides);
+    draw_overlay(canvas, f, st.navigator.detection(), st.active.nav.guidance, camera.fx);
   }
 
   const guint64 number = st.frames++;
   const double proc_ms =
-      std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
-          .count ();
-  GstTurbineNavMeta *meta = gst_buffer_add_turbine_nav_meta (buf);
-  fill_meta (meta, f, number, width, height, proc_ms);
-  add_hub_roi (buf, f, width, height);
-  GST_LOG_OBJECT (self, "frame %" G_GUINT64_FORMAT " %s hub (%.1f, %.1f) d %.1f yaw %.1f",
-      number, to_string (f.task), f.hub.x (), f.hub.y (), f.distance_m, f.yaw_deg);
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  GstTurbineNavMeta* meta = gst_buffer_add_turbine_nav_meta(buf);
+  fill_meta(meta, f, number, width, height, proc_ms);
+  add_hub_roi(buf, f, width, height);
+  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT " %s hub (%.1f, %.1f) d %.1f yaw %.1f", number,
+                 to_string(f.task), f.hub.x(), f.hub.y(), f.distance_m, f.yaw_deg);
 
-  if (should_post (st, f))
-    post_message (self, f, number, GST_BUFFER_PTS (buf), proc_ms);
+  if (should_post(st, f)) post_message(self, f, number, GST_BUFFER_PTS(buf), proc_ms);
   if (st.telemetry) {
-    st.line.clear ();
-    const GstClockTime pts = GST_BUFFER_PTS (buf);
-    append_telemetry_json (st.line, f, number,
-        GST_CLOCK_TIME_IS_VALID (pts) ? static_cast<std::int64_t> (pts) : kNoTimestamp, proc_ms);
+    st.line.clear();
+    const GstClockTime pts = GST_BUFFER_PTS(buf);
+    append_telemetry_json(
+        st.line, f, number,
+        GST_CLOCK_TIME_IS_VALID(pts) ? static_cast<std::int64_t>(pts) : kNoTimestamp, proc_ms);
     st.line += '\n';
-    if (fwrite (st.line.data (), 1, st.line.size (), st.telemetry) != st.line.size ()
-        || fflush (st.telemetry) != 0) {
-      GST_ELEMENT_ERROR (self, RESOURCE, WRITE,
-          ("Could not write telemetry to \"%s\".", st.telemetry_path.c_str ()), GST_ERROR_SYSTEM);
+    if (fwrite(st.line.data(), 1, st.line.size(), st.telemetry) != st.line.size() ||
+        fflush(st.telemetry) != 0) {
+      GST_ELEMENT_ERROR(self, RESOURCE, WRITE,
+                        ("Could not write telemetry to \"%s\".", st.telemetry_path.c_str()),
+                        GST_ERROR_SYSTEM);
       return GST_FLOW_ERROR;
     }
   }
   return GST_FLOW_OK;
 }
 
-static gboolean
-gst_turbine_nav_set_info (GstVideoFilter *filter, GstCaps *incaps, GstVideoInfo *in_info,
-    GstCaps *outcaps, GstVideoInfo *out_info)
-{
-  (void) incaps;
-  (void) outcaps;
-  (void) out_info;
-  GstTurbineNav *self = GST_TURBINE_NAV (filter);
+static gboolean gst_turbine_nav_set_info(GstVideoFilter* filter, GstCaps* incaps,
+                                         GstVideoInfo* in_info, GstCaps* outcaps,
+                                         GstVideoInfo* out_info) {
+  (void)incaps;
+  (void)outcaps;
+  (void)out_info;
+  GstTurbineNav* self = GST_TURBINE_NAV(filter);
   PixelFormat format;
-  if (!pixel_format (GST_VIDEO_INFO_FORMAT (in_info), format)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, ("turbinenav does not support format %s.",
-            GST_VIDEO_INFO_NAME (in_info)), (NULL));
+  if (!pixel_format(GST_VIDEO_INFO_FORMAT(in_info), format)) {
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT,
+                      ("turbinenav does not support format %s.", GST_VIDEO_INFO_NAME(in_info)),
+                      (NULL));
     return FALSE;
   }
   /* The track lives in pixels of one resolution: a new size starts over. */
-  GST_DEBUG_OBJECT (self, "%dx%d %s: starting over", GST_VIDEO_INFO_WIDTH (in_info),
-      GST_VIDEO_INFO_HEIGHT (in_info), GST_VIDEO_INFO_NAME (in_info));
-  self->state->navigator.reset ();
+  GST_DEBUG_OBJECT(self, "%dx%d %s: starting over", GST_VIDEO_INFO_WIDTH(in_info),
+                   GST_VIDEO_INFO_HEIGHT(in_info), GST_VIDEO_INFO_NAME(in_info));
+  self->state->navigator.reset();
   self->state->last_time_s = NAN;
   return TRUE;
 }
 
-static gboolean
-gst_turbine_nav_start (GstBaseTransform *trans)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (trans);
-  NavState &st = *self->state;
-  GST_OBJECT_LOCK (self);
+static gboolean gst_turbine_nav_start(GstBaseTransform* trans) {
+  GstTurbineNav* self = GST_TURBINE_NAV(trans);
+  NavState& st = *self->state;
+  GST_OBJECT_LOCK(self);
   st.active = st.settings;
   st.settings_changed = false;
-  GST_OBJECT_UNLOCK (self);
-  st.navigator.set_params (st.active.nav);
-  st.navigator.reset ();
+  GST_OBJECT_UNLOCK(self);
+  st.navigator.set_params(st.active.nav);
+  st.navigator.reset();
   st.frames = 0;
   st.last_time_s = NAN;
   st.have_posted = false;
-  return ensure_telemetry (self);
+  return ensure_telemetry(self);
 }
 
-static gboolean
-gst_turbine_nav_stop (GstBaseTransform *trans)
-{
-  close_telemetry (*GST_TURBINE_NAV (trans)->state);
+static gboolean gst_turbine_nav_stop(GstBaseTransform* trans) {
+  close_telemetry(*GST_TURBINE_NAV(trans)->state);
   return TRUE;
 }
 
-static gboolean
-gst_turbine_nav_sink_event (GstBaseTransform *trans, GstEvent *event)
-{
-  if (GST_EVENT_TYPE (event) == GST_EVENT_FLUSH_STOP) {
-    NavState &st = *GST_TURBINE_NAV (trans)->state;
-    st.navigator.reset ();
+static gboolean gst_turbine_nav_sink_event(GstBaseTransform* trans, GstEvent* event) {
+  if (GST_EVENT_TYPE(event) == GST_EVENT_FLUSH_STOP) {
+    NavState& st = *GST_TURBINE_NAV(trans)->state;
+    st.navigator.reset();
     st.last_time_s = NAN;
   }
-  return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
 }
 
-static gboolean
-gst_turbine_nav_src_event (GstBaseTransform *trans, GstEvent *event)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (trans);
+static gboolean gst_turbine_nav_src_event(GstBaseTransform* trans, GstEvent* event) {
+  GstTurbineNav* self = GST_TURBINE_NAV(trans);
   gdouble roll = 0.0, pitch = 0.0;
-  if (gst_turbine_nav_attitude_event_parse (event, &roll, &pitch)) {
-    GST_LOG_OBJECT (self, "vehicle attitude roll %.2f pitch %.2f", roll, pitch);
-    GST_OBJECT_LOCK (self);
+  if (gst_turbine_nav_attitude_event_parse(event, &roll, &pitch)) {
+    GST_LOG_OBJECT(self, "vehicle attitude roll %.2f pitch %.2f", roll, pitch);
+    GST_OBJECT_LOCK(self);
     self->state->vehicle_roll_deg = roll;
     self->state->vehicle_pitch_deg = pitch;
-    self->state->attitude_us = g_get_monotonic_time ();
-    GST_OBJECT_UNLOCK (self);
-    gst_event_unref (event);
+    self->state->attitude_us = g_get_monotonic_time();
+    GST_OBJECT_UNLOCK(self);
+    gst_event_unref(event);
     return TRUE;
   }
-  return GST_BASE_TRANSFORM_CLASS (parent_class)->src_event (trans, event);
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->src_event(trans, event);
 }
 
-static void
-gst_turbine_nav_finalize (GObject *object)
-{
-  GstTurbineNav *self = GST_TURBINE_NAV (object);
-  close_telemetry (*self->state);
+static void gst_turbine_nav_finalize(GObject* object) {
+  GstTurbineNav* self = GST_TURBINE_NAV(object);
+  close_telemetry(*self->state);
   delete self->state;
-  G_OBJECT_CLASS (parent_class)->finalize (object);
+  G_OBJECT_CLASS(parent_class)->finalize(object);
 }
 
-static void
-gst_turbine_nav_class_init (GstTurbineNavClass *klass)
-{
-  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
-  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
-  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+static void gst_turbine_nav_class_init(GstTurbineNavClass* klass) {
+  GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseTransformClass* trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  GstVideoFilterClass* filter_class = GST_VIDEO_FILTER_CLASS(klass);
 
-  GST_DEBUG_CATEGORY_INIT (gst_turbine_nav_debug, "turbinenav", 0,
-      "Wind turbine recognition and guidance");
+  GST_DEBUG_CATEGORY_INIT(gst_turbine_nav_debug, "turbinenav", 0,
+                          "Wind turbine recognition and guidance");
 
   gobject_class->set_property = gst_turbine_nav_set_property;
   gobject_class->get_property = gst_turbine_nav_get_property;
   gobject_class->finalize = gst_turbine_nav_finalize;
 
-  const GParamFlags flags = static_cast<GParamFlags> (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS
-      | GST_PARAM_MUTABLE_PLAYING);
-  g_object_class_install_property (gobject_class, PROP_TELEMETRY_LOCATION,
-      g_param_spec_string ("telemetry-location", "Telemetry location",
+  const GParamFlags flags = static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+                                                     GST_PARAM_MUTABLE_PLAYING);
+  g_object_class_install_property(
+      gobject_class, PROP_TELEMETRY_LOCATION,
+      g_param_spec_string(
+          "telemetry-location", "Telemetry location",
           "File the per-frame telemetry is written to as JSON Lines (none when unset)",
           DEFAULT_PROP_TELEMETRY_LOCATION, flags));
-  g_object_class_install_property (gobject_class, PROP_UPDATES,
-      g_param_spec_enum ("updates", "Updates", "When to post the \"turbinenav\" element message",
-          GST_TYPE_TURBINE_NAV_UPDATES, DEFAULT_PROP_UPDATES, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_UPDATES,
+      g_param_spec_enum("updates", "Updates", "When to post the \"turbinenav\" element message",
+                        GST_TYPE_TURBINE_NAV_UPDATES, DEFAULT_PROP_UPDATES, flags));
 
-  kElementProperties.install (gobject_class, PROP_TABLE, flags);
+  kElementProperties.install(gobject_class, PROP_TABLE, flags);
 
-  gst_element_class_set_static_metadata (element_class, "Wind turbine navigation",
-      "Filter/Analyzer/Video",
+  gst_element_class_set_static_metadata(
+      element_class, "Wind turbine navigation", "Filter/Analyzer/Video",
       "Recognises a wind turbine's tower, blades and hub, estimates distance and relative yaw, "
       "tracks the hub and computes guidance to the inspection start point",
       "turbinenav developers");
-  gst_element_class_add_static_pad_template (element_class, &sink_template);
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  gst_element_class_add_static_pad_template(element_class, &sink_template);
+  gst_element_class_add_static_pad_template(element_class, &src_template);
 
-  trans_class->start = GST_DEBUG_FUNCPTR (gst_turbine_nav_start);
-  trans_class->stop = GST_DEBUG_FUNCPTR (gst_turbine_nav_stop);
-  trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_turbine_nav_sink_event);
-  trans_class->src_event = GST_DEBUG_FUNCPTR (gst_turbine_nav_src_event);
-  filter_class->set_info = GST_DEBUG_FUNCPTR (gst_turbine_nav_set_info);
-  filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR (gst_turbine_nav_transform_frame_ip);
+  trans_class->start = GST_DEBUG_FUNCPTR(gst_turbine_nav_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR(gst_turbine_nav_stop);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_turbine_nav_sink_event);
+  trans_class->src_event = GST_DEBUG_FUNCPTR(gst_turbine_nav_src_event);
+  filter_class->set_info = GST_DEBUG_FUNCPTR(gst_turbine_nav_set_info);
+  filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR(gst_turbine_nav_transform_frame_ip);
 
-  gst_type_mark_as_plugin_api (GST_TYPE_TURBINE_NAV_UPDATES, static_cast<GstPluginAPIFlags> (0));
+  gst_type_mark_as_plugin_api(GST_TYPE_TURBINE_NAV_UPDATES, static_cast<GstPluginAPIFlags>(0));
 }
 
-static void
-gst_turbine_nav_init (GstTurbineNav *self)
-{
-  self->state = new NavState ();
+static void gst_turbine_nav_init(GstTurbineNav* self) {
+  self->state = new NavState();
 }

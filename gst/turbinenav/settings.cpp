@@ -18,10 +18,10 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     // Camera.
     {"hfov", "Horizontal field of view of the camera (deg); used when focal-length is 0", 1.0,
      179.0, FIELD(double, hfov_deg)},
-    {"focal-length", "Focal length in pixels at the stream's resolution; 0 = from hfov", 0.0,
-     1e6, FIELD(double, focal_px)},
-    {"roll", "Camera roll on its mount (deg, right side down), added to the vehicle's", -90.0,
-     90.0, FIELD(double, mount_roll_deg)},
+    {"focal-length", "Focal length in pixels at the stream's resolution; 0 = from hfov", 0.0, 1e6,
+     FIELD(double, focal_px)},
+    {"roll", "Camera roll on its mount (deg, right side down), added to the vehicle's", -90.0, 90.0,
+     FIELD(double, mount_roll_deg)},
     {"pitch", "Camera pitch on its mount (deg, up), added to the vehicle's", -90.0, 90.0,
      FIELD(double, mount_pitch_deg)},
     {"attitude-timeout", "Vehicle attitude older than this is ignored (s)", 0.05, 60.0,
@@ -62,8 +62,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     {"hough-max-gap", "Largest gap inside one line, fraction of the frame height", 0.0, 0.5,
      FIELD(double, nav.detector.lines.max_gap_frac)},
     // Tower.
-    {"tower-angle-tolerance", "Tower edges within this of the (roll-corrected) vertical (deg)",
-     0.5, 30.0, FIELD(double, nav.detector.tower.angle_tolerance_deg)},
+    {"tower-angle-tolerance", "Tower edges within this of the (roll-corrected) vertical (deg)", 0.5,
+     30.0, FIELD(double, nav.detector.tower.angle_tolerance_deg)},
     {"tower-bottom-margin", "A tower edge reaches this close to the bottom, fraction of height",
      0.0, 1.0, FIELD(double, nav.detector.tower.bottom_margin_frac)},
     {"tower-min-span", "A tower edge spans at least this fraction of the height", 0.0, 1.0,
@@ -71,18 +71,18 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     {"tower-max-width", "Widest tower at the bottom row, fraction of the width", 0.01, 1.0,
      FIELD(double, nav.detector.tower.max_width_frac)},
     // Blades and voting.
-    {"blade-search-radius", "Blade search circle around the hub guess, in tower widths", 0.5,
-     50.0, FIELD(double, nav.detector.blades.search_radius_widths)},
+    {"blade-search-radius", "Blade search circle around the hub guess, in tower widths", 0.5, 50.0,
+     FIELD(double, nav.detector.blades.search_radius_widths)},
     {"blade-group-tolerance", "Lines closer than this in angle form one blade (deg)", 1.0, 60.0,
      FIELD(double, nav.detector.blades.group_tolerance_deg)},
     {"vote-angle", "Angle between two blades of one rotor (deg)", 30.0, 180.0,
      FIELD(double, nav.detector.blades.vote_angle_deg)},
     {"vote-tolerance", "Tolerance on vote-angle (deg)", 1.0, 60.0,
      FIELD(double, nav.detector.blades.vote_tolerance_deg)},
-    {"hub-gate-x", "Blade crossings kept within this of the tower axis, in tower widths", 0.1,
-     50.0, FIELD(double, nav.detector.hub.gate_x_widths)},
-    {"hub-gate-y", "Blade crossings kept within this of the hub guess vertically, in widths",
-     0.1, 50.0, FIELD(double, nav.detector.hub.gate_y_widths)},
+    {"hub-gate-x", "Blade crossings kept within this of the tower axis, in tower widths", 0.1, 50.0,
+     FIELD(double, nav.detector.hub.gate_x_widths)},
+    {"hub-gate-y", "Blade crossings kept within this of the hub guess vertically, in widths", 0.1,
+     50.0, FIELD(double, nav.detector.hub.gate_y_widths)},
     // Tracking and filtering.
     {"track-process-noise", "Hub track: spectral density of the velocity's random walk (px^2/s^3)",
      1.0, 1e7, FIELD(double, nav.tracker.accel_noise)},
@@ -101,8 +101,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     {"yaw-gate", "Yaw measurements beyond this many sigmas are rejected", 1.0, 100.0,
      FIELD(double, nav.yaw_filter.gate_sigma)},
     // Guidance.
-    {"desired-distance", "Inspection start: horizontal distance to the tower axis (m)", 1.0,
-     1000.0, FIELD(double, nav.guidance.desired_distance_m)},
+    {"desired-distance", "Inspection start: horizontal distance to the tower axis (m)", 1.0, 1000.0,
+     FIELD(double, nav.guidance.desired_distance_m)},
     {"distance-tolerance", "ARRIVED within this of the desired distance (m)", 0.05, 100.0,
      FIELD(double, nav.guidance.distance_tolerance_m)},
     {"yaw-tolerance", "Aligned (T2 done) within this relative yaw (deg)", 0.1, 90.0,
@@ -113,8 +113,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.guidance.aim_x)},
     {"aim-y", "Aim point for the hub, fraction of the height", 0.0, 1.0,
      FIELD(double, nav.guidance.aim_y)},
-    {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0,
-     0.95, FIELD(double, nav.guidance.hysteresis)},
+    {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0, 0.95,
+     FIELD(double, nav.guidance.hysteresis)},
     {"yaw-rate-gain", "T1: yaw rate per degree of bearing error (1/s)", 0.0, 20.0,
      FIELD(double, nav.guidance.yaw_rate_gain)},
     {"climb-gain", "T1: vertical speed per degree of elevation error (m/s/deg)", 0.0, 10.0,
@@ -131,8 +131,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.guidance.max_vertical)},
     {"max-yaw-rate", "Largest yaw rate commanded (deg/s)", 0.0, 180.0,
      FIELD(double, nav.guidance.max_yaw_rate)},
-    {"search-yaw-rate", "SEARCH: yaw rate toward where the hub was last seen (deg/s)", 0.0,
-     180.0, FIELD(double, nav.guidance.search_yaw_rate)},
+    {"search-yaw-rate", "SEARCH: yaw rate toward where the hub was last seen (deg/s)", 0.0, 180.0,
+     FIELD(double, nav.guidance.search_yaw_rate)},
 };
 
 const FieldSpec<ElementSettings, int> kInts[] = {
@@ -146,14 +146,14 @@ const FieldSpec<ElementSettings, int> kInts[] = {
 };
 
 const FieldSpec<ElementSettings, bool> kBools[] = {
-    {"canny-auto", "Choose the Canny thresholds from the frame's gradient statistics", false,
-     true, FIELD(bool, nav.detector.edges.auto_thresholds)},
+    {"canny-auto", "Choose the Canny thresholds from the frame's gradient statistics", false, true,
+     FIELD(bool, nav.detector.edges.auto_thresholds)},
     {"refine-hub", "Refine the hub with sub-pixel blade axes", false, true,
      FIELD(bool, nav.detector.refine_with_axes)},
     {"gimbal", "The camera is on a levelling gimbal: ignore the vehicle's attitude", false, true,
      FIELD(bool, gimbal)},
-    {"overlay", "Draw tower, blades, hub, target box, task and command over the video", false,
-     true, FIELD(bool, overlay)},
+    {"overlay", "Draw tower, blades, hub, target box, task and command over the video", false, true,
+     FIELD(bool, overlay)},
 };
 
 #undef FIELD

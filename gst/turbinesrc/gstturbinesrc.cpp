@@ -35,7 +35,7 @@
 #include "turbinenav/scene/truth_csv.hpp"
 #include "turbinenav/video/write_frame.hpp"
 
-GST_DEBUG_CATEGORY_STATIC (gst_turbine_src_debug);
+GST_DEBUG_CATEGORY_STATIC(gst_turbine_src_debug);
 #define GST_CAT_DEFAULT gst_turbine_src_debug
 
 #define DEFAULT_PROP_PATH GST_TURBINE_SRC_PATH_FIXED
@@ -62,8 +62,8 @@ using namespace turbinenav;
 
 #define FIELD(type, path) TURBINENAV_FIELD(SceneScript, type, path)
 const FieldSpec<SceneScript, double> kDoubles[] = {
-    {"distance", "Horizontal distance from the camera to the tower axis (m); a path's start",
-     5.0, 5000.0, FIELD(double, distance_m)},
+    {"distance", "Horizontal distance from the camera to the tower axis (m); a path's start", 5.0,
+     5000.0, FIELD(double, distance_m)},
     {"yaw", "Relative yaw: angle off the rotor axis (deg, > 0: the UAV must move right)", -89.0,
      89.0, FIELD(double, yaw_deg)},
     {"heading", "The camera turned this far right of the hub (deg)", -180.0, 180.0,
@@ -74,8 +74,8 @@ const FieldSpec<SceneScript, double> kDoubles[] = {
     {"roll", "Camera roll, right side down (deg)", -90.0, 90.0, FIELD(double, roll_deg)},
     {"rotor-phase", "Angle of the first blade from up, clockwise seen from the front (deg)", 0.0,
      360.0, FIELD(double, rotor_phase_deg)},
-    {"end-distance", "path=approach: distance at which it ends, on the rotor axis (m)", 5.0,
-     5000.0, FIELD(double, end_distance_m)},
+    {"end-distance", "path=approach: distance at which it ends, on the rotor axis (m)", 5.0, 5000.0,
+     FIELD(double, end_distance_m)},
     {"speed", "path=approach: closing speed (m/s)", 0.0, 100.0, FIELD(double, speed_m_s)},
     {"orbit-rate", "path=orbit: rate of change of the relative yaw (deg/s)", -90.0, 90.0,
      FIELD(double, orbit_rate_deg_s)},
@@ -91,12 +91,11 @@ const FieldSpec<SceneScript, int> kInts[] = {
 const FieldSpec<SceneScript, bool> kBools[] = {
     {"uav-parts", "Landing gear and a propeller guard in view", false, true,
      FIELD(bool, uav_parts)},
-    {"turbine", "Draw the turbine (false: sky and ground only)", false, true,
-     FIELD(bool, turbine)},
+    {"turbine", "Draw the turbine (false: sky and ground only)", false, true, FIELD(bool, turbine)},
 };
 #undef FIELD
-const PropertyTable<SceneScript> kProperties = {kDoubles, G_N_ELEMENTS (kDoubles), kInts,
-    G_N_ELEMENTS (kInts), kBools, G_N_ELEMENTS (kBools)};
+const PropertyTable<SceneScript> kProperties = {
+    kDoubles, G_N_ELEMENTS(kDoubles), kInts, G_N_ELEMENTS(kInts), kBools, G_N_ELEMENTS(kBools)};
 
 struct SrcState {
   SceneScript script;  // under the object lock
@@ -111,19 +110,37 @@ struct SrcState {
   FILE* truth = nullptr;
 };
 
-bool pixel_format (GstVideoFormat f, PixelFormat& out)
-{
+bool pixel_format(GstVideoFormat f, PixelFormat& out) {
   switch (f) {
-    case GST_VIDEO_FORMAT_GRAY8: out = PixelFormat::kGray8; return true;
-    case GST_VIDEO_FORMAT_I420: out = PixelFormat::kI420; return true;
-    case GST_VIDEO_FORMAT_NV12: out = PixelFormat::kNV12; return true;
-    case GST_VIDEO_FORMAT_BGR: out = PixelFormat::kBGR; return true;
-    case GST_VIDEO_FORMAT_RGB: out = PixelFormat::kRGB; return true;
-    case GST_VIDEO_FORMAT_BGRx: out = PixelFormat::kBGRx; return true;
-    case GST_VIDEO_FORMAT_RGBx: out = PixelFormat::kRGBx; return true;
-    case GST_VIDEO_FORMAT_BGRA: out = PixelFormat::kBGRA; return true;
-    case GST_VIDEO_FORMAT_RGBA: out = PixelFormat::kRGBA; return true;
-    default: return false;
+    case GST_VIDEO_FORMAT_GRAY8:
+      out = PixelFormat::kGray8;
+      return true;
+    case GST_VIDEO_FORMAT_I420:
+      out = PixelFormat::kI420;
+      return true;
+    case GST_VIDEO_FORMAT_NV12:
+      out = PixelFormat::kNV12;
+      return true;
+    case GST_VIDEO_FORMAT_BGR:
+      out = PixelFormat::kBGR;
+      return true;
+    case GST_VIDEO_FORMAT_RGB:
+      out = PixelFormat::kRGB;
+      return true;
+    case GST_VIDEO_FORMAT_BGRx:
+      out = PixelFormat::kBGRx;
+      return true;
+    case GST_VIDEO_FORMAT_RGBx:
+      out = PixelFormat::kRGBx;
+      return true;
+    case GST_VIDEO_FORMAT_BGRA:
+      out = PixelFormat::kBGRA;
+      return true;
+    case GST_VIDEO_FORMAT_RGBA:
+      out = PixelFormat::kRGBA;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -131,7 +148,7 @@ bool pixel_format (GstVideoFormat f, PixelFormat& out)
 
 struct _GstTurbineSrc {
   GstPushSrc parent;
-  SrcState *state;
+  SrcState* state;
 };
 
 typedef enum {
@@ -155,364 +172,339 @@ typedef enum {
 
 #define VIDEO_FORMATS "{ BGR, RGB, BGRx, RGBx, BGRA, RGBA, GRAY8, I420, NV12 }"
 
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src", GST_PAD_SRC,
-    GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
+    "src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(VIDEO_FORMATS)));
 
 #define gst_turbine_src_parent_class parent_class
-G_DEFINE_TYPE (GstTurbineSrc, gst_turbine_src, GST_TYPE_PUSH_SRC);
-GST_ELEMENT_REGISTER_DEFINE (turbinesrc, "turbinesrc", GST_RANK_NONE, GST_TYPE_TURBINE_SRC);
+G_DEFINE_TYPE(GstTurbineSrc, gst_turbine_src, GST_TYPE_PUSH_SRC);
+GST_ELEMENT_REGISTER_DEFINE(turbinesrc, "turbinesrc", GST_RANK_NONE, GST_TYPE_TURBINE_SRC);
 
-static GType
-gst_turbine_src_path_get_type (void)
-{
+static GType gst_turbine_src_path_get_type(void) {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_TURBINE_SRC_PATH_FIXED, "A fixed camera pose", "fixed"},
-    {GST_TURBINE_SRC_PATH_APPROACH, "Close in to end-distance on the rotor axis", "approach"},
-    {GST_TURBINE_SRC_PATH_ORBIT, "Circle the rotor at constant distance", "orbit"},
-    {GST_TURBINE_SRC_PATH_RANDOM, "A new random turbine, world and view every frame", "random"},
-    {0, NULL, NULL},
+      {GST_TURBINE_SRC_PATH_FIXED, "A fixed camera pose", "fixed"},
+      {GST_TURBINE_SRC_PATH_APPROACH, "Close in to end-distance on the rotor axis", "approach"},
+      {GST_TURBINE_SRC_PATH_ORBIT, "Circle the rotor at constant distance", "orbit"},
+      {GST_TURBINE_SRC_PATH_RANDOM, "A new random turbine, world and view every frame", "random"},
+      {0, NULL, NULL},
   };
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstTurbineSrcPath", values);
-    g_once_init_leave (&type, t);
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstTurbineSrcPath", values);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static GType
-gst_turbine_src_sky_get_type (void)
-{
+static GType gst_turbine_src_sky_get_type(void) {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_TURBINE_SRC_SKY_CLEAR, "Clear sky", "clear"},
-    {GST_TURBINE_SRC_SKY_CLOUDY, "Broken clouds", "cloudy"},
-    {GST_TURBINE_SRC_SKY_OVERCAST, "Overcast, low contrast", "overcast"},
-    {0, NULL, NULL},
+      {GST_TURBINE_SRC_SKY_CLEAR, "Clear sky", "clear"},
+      {GST_TURBINE_SRC_SKY_CLOUDY, "Broken clouds", "cloudy"},
+      {GST_TURBINE_SRC_SKY_OVERCAST, "Overcast, low contrast", "overcast"},
+      {0, NULL, NULL},
   };
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstTurbineSrcSky", values);
-    g_once_init_leave (&type, t);
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstTurbineSrcSky", values);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static GType
-gst_turbine_src_terrain_get_type (void)
-{
+static GType gst_turbine_src_terrain_get_type(void) {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_TURBINE_SRC_TERRAIN_FLAT, "Flat farmland", "flat"},
-    {GST_TURBINE_SRC_TERRAIN_HILLS, "Rolling hills", "hills"},
-    {GST_TURBINE_SRC_TERRAIN_SEA, "Open sea (offshore)", "sea"},
-    {0, NULL, NULL},
+      {GST_TURBINE_SRC_TERRAIN_FLAT, "Flat farmland", "flat"},
+      {GST_TURBINE_SRC_TERRAIN_HILLS, "Rolling hills", "hills"},
+      {GST_TURBINE_SRC_TERRAIN_SEA, "Open sea (offshore)", "sea"},
+      {0, NULL, NULL},
   };
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstTurbineSrcTerrain", values);
-    g_once_init_leave (&type, t);
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstTurbineSrcTerrain", values);
+    g_once_init_leave(&type, t);
   }
   return type;
 }
 
-static void
-gst_turbine_src_set_property (GObject *object, guint prop_id, const GValue *value,
-    GParamSpec *pspec)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (object);
-  SrcState &st = *self->state;
-  GST_OBJECT_LOCK (self);
+static void gst_turbine_src_set_property(GObject* object, guint prop_id, const GValue* value,
+                                         GParamSpec* pspec) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(object);
+  SrcState& st = *self->state;
+  GST_OBJECT_LOCK(self);
   switch (prop_id) {
     case PROP_PATH:
-      st.script.path = static_cast<ScenePath> (g_value_get_enum (value));
+      st.script.path = static_cast<ScenePath>(g_value_get_enum(value));
       break;
     case PROP_SKY:
-      st.script.sky = static_cast<Sky> (g_value_get_enum (value));
+      st.script.sky = static_cast<Sky>(g_value_get_enum(value));
       break;
     case PROP_TERRAIN:
-      st.script.terrain = static_cast<Terrain> (g_value_get_enum (value));
+      st.script.terrain = static_cast<Terrain>(g_value_get_enum(value));
       break;
     case PROP_SEED:
-      st.script.seed = g_value_get_uint64 (value);
+      st.script.seed = g_value_get_uint64(value);
       break;
     case PROP_IS_LIVE:
-      st.is_live = g_value_get_boolean (value);
+      st.is_live = g_value_get_boolean(value);
       break;
     case PROP_TRUTH_LOCATION: {
-      const gchar *s = g_value_get_string (value);
+      const gchar* s = g_value_get_string(value);
       st.truth_location = s ? s : "";
       break;
     }
     default:
-      if (!kProperties.set (st.script, PROP_TABLE, prop_id, value))
-        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      if (!kProperties.set(st.script, PROP_TABLE, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
   }
   const gboolean live = st.is_live;
-  GST_OBJECT_UNLOCK (self);
-  if (prop_id == PROP_IS_LIVE)
-    gst_base_src_set_live (GST_BASE_SRC (self), live);
+  GST_OBJECT_UNLOCK(self);
+  if (prop_id == PROP_IS_LIVE) gst_base_src_set_live(GST_BASE_SRC(self), live);
 }
 
-static void
-gst_turbine_src_get_property (GObject *object, guint prop_id, GValue *value, GParamSpec *pspec)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (object);
-  SrcState &st = *self->state;
-  GST_OBJECT_LOCK (self);
+static void gst_turbine_src_get_property(GObject* object, guint prop_id, GValue* value,
+                                         GParamSpec* pspec) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(object);
+  SrcState& st = *self->state;
+  GST_OBJECT_LOCK(self);
   switch (prop_id) {
     case PROP_PATH:
-      g_value_set_enum (value, static_cast<gint> (st.script.path));
+      g_value_set_enum(value, static_cast<gint>(st.script.path));
       break;
     case PROP_SKY:
-      g_value_set_enum (value, static_cast<gint> (st.script.sky));
+      g_value_set_enum(value, static_cast<gint>(st.script.sky));
       break;
     case PROP_TERRAIN:
-      g_value_set_enum (value, static_cast<gint> (st.script.terrain));
+      g_value_set_enum(value, static_cast<gint>(st.script.terrain));
       break;
     case PROP_SEED:
-      g_value_set_uint64 (value, st.script.seed);
+      g_value_set_uint64(value, st.script.seed);
       break;
     case PROP_IS_LIVE:
-      g_value_set_boolean (value, st.is_live);
+      g_value_set_boolean(value, st.is_live);
       break;
     case PROP_TRUTH_LOCATION:
-      g_value_set_string (value, st.truth_location.empty () ? NULL : st.truth_location.c_str ());
+      g_value_set_string(value, st.truth_location.empty() ? NULL : st.truth_location.c_str());
       break;
     default:
-      if (!kProperties.get (st.script, PROP_TABLE, prop_id, value))
-        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      if (!kProperties.get(st.script, PROP_TABLE, prop_id, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
   }
-  GST_OBJECT_UNLOCK (self);
+  GST_OBJECT_UNLOCK(self);
 }
 
-static GstCaps *
-gst_turbine_src_fixate (GstBaseSrc *src, GstCaps *caps)
-{
-  caps = gst_caps_make_writable (caps);
-  GstStructure *s = gst_caps_get_structure (caps, 0);
-  gst_structure_fixate_field_nearest_int (s, "width", 480);
-  gst_structure_fixate_field_nearest_int (s, "height", 270);
-  if (gst_structure_has_field (s, "framerate"))
-    gst_structure_fixate_field_nearest_fraction (s, "framerate", 10, 1);
+static GstCaps* gst_turbine_src_fixate(GstBaseSrc* src, GstCaps* caps) {
+  caps = gst_caps_make_writable(caps);
+  GstStructure* s = gst_caps_get_structure(caps, 0);
+  gst_structure_fixate_field_nearest_int(s, "width", 480);
+  gst_structure_fixate_field_nearest_int(s, "height", 270);
+  if (gst_structure_has_field(s, "framerate"))
+    gst_structure_fixate_field_nearest_fraction(s, "framerate", 10, 1);
   else
-    gst_structure_set (s, "framerate", GST_TYPE_FRACTION, 10, 1, NULL);
-  if (gst_structure_has_field (s, "pixel-aspect-ratio"))
-    gst_structure_fixate_field_nearest_fraction (s, "pixel-aspect-ratio", 1, 1);
-  return GST_BASE_SRC_CLASS (parent_class)->fixate (src, caps);
+    gst_structure_set(s, "framerate", GST_TYPE_FRACTION, 10, 1, NULL);
+  if (gst_structure_has_field(s, "pixel-aspect-ratio"))
+    gst_structure_fixate_field_nearest_fraction(s, "pixel-aspect-ratio", 1, 1);
+  return GST_BASE_SRC_CLASS(parent_class)->fixate(src, caps);
 }
 
-static gboolean
-gst_turbine_src_set_caps (GstBaseSrc *src, GstCaps *caps)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (src);
-  SrcState &st = *self->state;
+static gboolean gst_turbine_src_set_caps(GstBaseSrc* src, GstCaps* caps) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(src);
+  SrcState& st = *self->state;
   GstVideoInfo info;
-  if (!gst_video_info_from_caps (&info, caps) || !pixel_format (GST_VIDEO_INFO_FORMAT (&info),
-          st.format)) {
-    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, ("turbinesrc cannot produce %" GST_PTR_FORMAT,
-            caps), (NULL));
+  if (!gst_video_info_from_caps(&info, caps) ||
+      !pixel_format(GST_VIDEO_INFO_FORMAT(&info), st.format)) {
+    GST_ELEMENT_ERROR(self, CORE, NEGOTIATION, ("turbinesrc cannot produce %" GST_PTR_FORMAT, caps),
+                      (NULL));
     return FALSE;
   }
   if (info.fps_n <= 0 || info.fps_d <= 0) {
-    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
-        ("turbinesrc needs a frame rate above 0, not %d/%d.", info.fps_n, info.fps_d), (NULL));
+    GST_ELEMENT_ERROR(self, CORE, NEGOTIATION,
+                      ("turbinesrc needs a frame rate above 0, not %d/%d.", info.fps_n, info.fps_d),
+                      (NULL));
     return FALSE;
   }
   st.info = info;
-  gst_base_src_set_blocksize (src, GST_VIDEO_INFO_SIZE (&info));
+  gst_base_src_set_blocksize(src, GST_VIDEO_INFO_SIZE(&info));
   return TRUE;
 }
 
-static gboolean
-gst_turbine_src_start (GstBaseSrc *src)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (src);
-  SrcState &st = *self->state;
+static gboolean gst_turbine_src_start(GstBaseSrc* src) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(src);
+  SrcState& st = *self->state;
   st.frames = 0;
-  GST_OBJECT_LOCK (self);
+  GST_OBJECT_LOCK(self);
   const std::string path = st.truth_location;
-  GST_OBJECT_UNLOCK (self);
-  if (!path.empty ()) {
-    st.truth = fopen (path.c_str (), "w");
+  GST_OBJECT_UNLOCK(self);
+  if (!path.empty()) {
+    st.truth = fopen(path.c_str(), "w");
     if (st.truth == nullptr) {
-      GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE,
-          ("Could not open truth file \"%s\" for writing.", path.c_str ()), GST_ERROR_SYSTEM);
+      GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
+                        ("Could not open truth file \"%s\" for writing.", path.c_str()),
+                        GST_ERROR_SYSTEM);
       return FALSE;
     }
-    fputs (truth_csv_header ().c_str (), st.truth);
+    fputs(truth_csv_header().c_str(), st.truth);
   }
   return TRUE;
 }
 
-static gboolean
-gst_turbine_src_stop (GstBaseSrc *src)
-{
-  SrcState &st = *GST_TURBINE_SRC (src)->state;
-  if (st.truth)
-    fclose (st.truth);
+static gboolean gst_turbine_src_stop(GstBaseSrc* src) {
+  SrcState& st = *GST_TURBINE_SRC(src)->state;
+  if (st.truth) fclose(st.truth);
   st.truth = nullptr;
   return TRUE;
 }
 
-static void
-gst_turbine_src_get_times (GstBaseSrc *src, GstBuffer *buffer, GstClockTime *start,
-    GstClockTime *end)
-{
+static void gst_turbine_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstClockTime* start,
+                                      GstClockTime* end) {
   /* Only a live source waits for the clock before it pushes. */
-  if (gst_base_src_is_live (src) && GST_BUFFER_PTS_IS_VALID (buffer)) {
-    *start = GST_BUFFER_PTS (buffer);
-    *end = GST_BUFFER_DURATION_IS_VALID (buffer) ? *start + GST_BUFFER_DURATION (buffer)
-                                                 : GST_CLOCK_TIME_NONE;
+  if (gst_base_src_is_live(src) && GST_BUFFER_PTS_IS_VALID(buffer)) {
+    *start = GST_BUFFER_PTS(buffer);
+    *end = GST_BUFFER_DURATION_IS_VALID(buffer) ? *start + GST_BUFFER_DURATION(buffer)
+                                                : GST_CLOCK_TIME_NONE;
   } else {
     *start = *end = GST_CLOCK_TIME_NONE;
   }
 }
 
-static void
-add_truth_meta (GstBuffer *buf, guint64 frame, const SceneSpec &spec, const GroundTruth &t)
-{
-  GstTurbineNavTruthMeta *m = gst_buffer_add_turbine_nav_truth_meta (buf);
+static void add_truth_meta(GstBuffer* buf, guint64 frame, const SceneSpec& spec,
+                           const GroundTruth& t) {
+  GstTurbineNavTruthMeta* m = gst_buffer_add_turbine_nav_truth_meta(buf);
   m->frame = frame;
   m->width = spec.intrinsics.width;
   m->height = spec.intrinsics.height;
   m->hub_visible = t.hub_in_view;
-  m->hub_x = t.hub_px.x ();
-  m->hub_y = t.hub_px.y ();
-  m->tower_top_x = t.tower_top_px.x ();
-  m->tower_top_y = t.tower_top_px.y ();
+  m->hub_x = t.hub_px.x();
+  m->hub_y = t.hub_px.y();
+  m->tower_top_x = t.tower_top_px.x();
+  m->tower_top_y = t.tower_top_px.y();
   m->distance_m = t.distance_tower_m;
   m->yaw_deg = t.yaw_deg;
   for (int i = 0; i < 3; i++)
     m->blades_deg[i] = t.blade_angles_deg[i];
-  m->x_m = spec.pose.position.x ();
-  m->y_m = spec.pose.position.y ();
-  m->z_m = spec.pose.position.z ();
+  m->x_m = spec.pose.position.x();
+  m->y_m = spec.pose.position.y();
+  m->z_m = spec.pose.position.z();
   m->heading_deg = spec.pose.heading_deg;
   m->roll_deg = spec.pose.roll_deg;
   m->pitch_deg = spec.pose.pitch_deg;
 }
 
-static GstFlowReturn
-gst_turbine_src_fill (GstPushSrc *psrc, GstBuffer *buf)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (psrc);
-  SrcState &st = *self->state;
-  const GstVideoInfo &info = st.info;
+static GstFlowReturn gst_turbine_src_fill(GstPushSrc* psrc, GstBuffer* buf) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(psrc);
+  SrcState& st = *self->state;
+  const GstVideoInfo& info = st.info;
   const guint64 n = st.frames;
-  const GstClockTime pts = gst_util_uint64_scale (n, info.fps_d * GST_SECOND, info.fps_n);
-  const GstClockTime next = gst_util_uint64_scale (n + 1, info.fps_d * GST_SECOND, info.fps_n);
+  const GstClockTime pts = gst_util_uint64_scale(n, info.fps_d * GST_SECOND, info.fps_n);
+  const GstClockTime next = gst_util_uint64_scale(n + 1, info.fps_d * GST_SECOND, info.fps_n);
 
-  GST_OBJECT_LOCK (self);
+  GST_OBJECT_LOCK(self);
   const SceneScript script = st.script;
-  GST_OBJECT_UNLOCK (self);
-  const SceneSpec spec = script.scene (GST_VIDEO_INFO_WIDTH (&info),
-      GST_VIDEO_INFO_HEIGHT (&info), n, pts / 1e9);
+  GST_OBJECT_UNLOCK(self);
+  const SceneSpec spec =
+      script.scene(GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info), n, pts / 1e9);
   GroundTruth truth;
-  st.renderer.render (spec, st.bgr, &truth);
+  st.renderer.render(spec, st.bgr, &truth);
 
   GstVideoFrame frame;
-  if (!gst_video_frame_map (&frame, const_cast<GstVideoInfo *> (&info), buf, GST_MAP_WRITE)) {
-    GST_ELEMENT_ERROR (self, RESOURCE, WRITE, ("Could not map the output buffer."), (NULL));
+  if (!gst_video_frame_map(&frame, const_cast<GstVideoInfo*>(&info), buf, GST_MAP_WRITE)) {
+    GST_ELEMENT_ERROR(self, RESOURCE, WRITE, ("Could not map the output buffer."), (NULL));
     return GST_FLOW_ERROR;
   }
-  std::uint8_t *planes[3] = {nullptr, nullptr, nullptr};
+  std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
   std::size_t strides[3] = {0, 0, 0};
-  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES (&frame) && i < 3; i++) {
-    planes[i] = static_cast<std::uint8_t *> (GST_VIDEO_FRAME_PLANE_DATA (&frame, i));
-    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (&frame, i);
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame) && i < 3; i++) {
+    planes[i] = static_cast<std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
+    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
   }
-  write_frame (st.bgr, st.format, planes, strides, st.scratch);
-  gst_video_frame_unmap (&frame);
+  write_frame(st.bgr, st.format, planes, strides, st.scratch);
+  gst_video_frame_unmap(&frame);
 
-  GST_BUFFER_PTS (buf) = pts;
-  GST_BUFFER_DTS (buf) = GST_CLOCK_TIME_NONE;
-  GST_BUFFER_DURATION (buf) = next - pts;
-  GST_BUFFER_OFFSET (buf) = n;
-  GST_BUFFER_OFFSET_END (buf) = n + 1;
-  add_truth_meta (buf, n, spec, truth);
+  GST_BUFFER_PTS(buf) = pts;
+  GST_BUFFER_DTS(buf) = GST_CLOCK_TIME_NONE;
+  GST_BUFFER_DURATION(buf) = next - pts;
+  GST_BUFFER_OFFSET(buf) = n;
+  GST_BUFFER_OFFSET_END(buf) = n + 1;
+  add_truth_meta(buf, n, spec, truth);
   if (st.truth) {
-    fputs (truth_csv_row (static_cast<int> (n), spec, truth).c_str (), st.truth);
-    fflush (st.truth);
+    fputs(truth_csv_row(static_cast<int>(n), spec, truth).c_str(), st.truth);
+    fflush(st.truth);
   }
   st.frames++;
   return GST_FLOW_OK;
 }
 
-static void
-gst_turbine_src_finalize (GObject *object)
-{
-  GstTurbineSrc *self = GST_TURBINE_SRC (object);
-  if (self->state->truth)
-    fclose (self->state->truth);
+static void gst_turbine_src_finalize(GObject* object) {
+  GstTurbineSrc* self = GST_TURBINE_SRC(object);
+  if (self->state->truth) fclose(self->state->truth);
   delete self->state;
-  G_OBJECT_CLASS (parent_class)->finalize (object);
+  G_OBJECT_CLASS(parent_class)->finalize(object);
 }
 
-static void
-gst_turbine_src_class_init (GstTurbineSrcClass *klass)
-{
-  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
-  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
-  GstBaseSrcClass *base_class = GST_BASE_SRC_CLASS (klass);
-  GstPushSrcClass *push_class = GST_PUSH_SRC_CLASS (klass);
+static void gst_turbine_src_class_init(GstTurbineSrcClass* klass) {
+  GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseSrcClass* base_class = GST_BASE_SRC_CLASS(klass);
+  GstPushSrcClass* push_class = GST_PUSH_SRC_CLASS(klass);
 
-  GST_DEBUG_CATEGORY_INIT (gst_turbine_src_debug, "turbinesrc", 0,
-      "Synthetic wind turbine scenes");
+  GST_DEBUG_CATEGORY_INIT(gst_turbine_src_debug, "turbinesrc", 0, "Synthetic wind turbine scenes");
 
   gobject_class->set_property = gst_turbine_src_set_property;
   gobject_class->get_property = gst_turbine_src_get_property;
   gobject_class->finalize = gst_turbine_src_finalize;
 
-  const GParamFlags flags = static_cast<GParamFlags> (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS
-      | GST_PARAM_MUTABLE_PLAYING);
-  g_object_class_install_property (gobject_class, PROP_PATH,
-      g_param_spec_enum ("path", "Path", "How the camera moves", gst_turbine_src_path_get_type (),
-          DEFAULT_PROP_PATH, flags));
-  g_object_class_install_property (gobject_class, PROP_SKY,
-      g_param_spec_enum ("sky", "Sky", "Sky and light", gst_turbine_src_sky_get_type (),
-          DEFAULT_PROP_SKY, flags));
-  g_object_class_install_property (gobject_class, PROP_TERRAIN,
-      g_param_spec_enum ("terrain", "Terrain", "Ground below the horizon",
-          gst_turbine_src_terrain_get_type (), DEFAULT_PROP_TERRAIN, flags));
-  g_object_class_install_property (gobject_class, PROP_SEED,
-      g_param_spec_uint64 ("seed", "Seed", "Seed of the noise, textures and random views", 0,
-          G_MAXUINT64, DEFAULT_PROP_SEED, flags));
-  g_object_class_install_property (gobject_class, PROP_IS_LIVE,
-      g_param_spec_boolean ("is-live", "Is live", "Produce frames at the clock's pace, as a camera",
-          DEFAULT_PROP_IS_LIVE, static_cast<GParamFlags> (G_PARAM_READWRITE
-              | G_PARAM_STATIC_STRINGS)));
-  g_object_class_install_property (gobject_class, PROP_TRUTH_LOCATION,
-      g_param_spec_string ("truth-location", "Truth location",
-          "CSV file the ground truth of each frame is written to (none when unset)",
-          DEFAULT_PROP_TRUTH_LOCATION, static_cast<GParamFlags> (G_PARAM_READWRITE
-              | G_PARAM_STATIC_STRINGS)));
-  kProperties.install (gobject_class, PROP_TABLE, flags);
+  const GParamFlags flags = static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+                                                     GST_PARAM_MUTABLE_PLAYING);
+  g_object_class_install_property(
+      gobject_class, PROP_PATH,
+      g_param_spec_enum("path", "Path", "How the camera moves", gst_turbine_src_path_get_type(),
+                        DEFAULT_PROP_PATH, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SKY,
+      g_param_spec_enum("sky", "Sky", "Sky and light", gst_turbine_src_sky_get_type(),
+                        DEFAULT_PROP_SKY, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TERRAIN,
+      g_param_spec_enum("terrain", "Terrain", "Ground below the horizon",
+                        gst_turbine_src_terrain_get_type(), DEFAULT_PROP_TERRAIN, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SEED,
+      g_param_spec_uint64("seed", "Seed", "Seed of the noise, textures and random views", 0,
+                          G_MAXUINT64, DEFAULT_PROP_SEED, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_IS_LIVE,
+      g_param_spec_boolean("is-live", "Is live", "Produce frames at the clock's pace, as a camera",
+                           DEFAULT_PROP_IS_LIVE,
+                           static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
+  g_object_class_install_property(
+      gobject_class, PROP_TRUTH_LOCATION,
+      g_param_spec_string("truth-location", "Truth location",
+                          "CSV file the ground truth of each frame is written to (none when unset)",
+                          DEFAULT_PROP_TRUTH_LOCATION,
+                          static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
+  kProperties.install(gobject_class, PROP_TABLE, flags);
 
-  gst_element_class_set_static_metadata (element_class, "Wind turbine scene source",
-      "Source/Video", "Renders a synthetic wind turbine seen from a UAV's camera, with ground truth",
+  gst_element_class_set_static_metadata(
+      element_class, "Wind turbine scene source", "Source/Video",
+      "Renders a synthetic wind turbine seen from a UAV's camera, with ground truth",
       "turbinenav developers");
-  gst_element_class_add_static_pad_template (element_class, &src_template);
+  gst_element_class_add_static_pad_template(element_class, &src_template);
 
-  base_class->fixate = GST_DEBUG_FUNCPTR (gst_turbine_src_fixate);
-  base_class->set_caps = GST_DEBUG_FUNCPTR (gst_turbine_src_set_caps);
-  base_class->start = GST_DEBUG_FUNCPTR (gst_turbine_src_start);
-  base_class->stop = GST_DEBUG_FUNCPTR (gst_turbine_src_stop);
-  base_class->get_times = GST_DEBUG_FUNCPTR (gst_turbine_src_get_times);
-  push_class->fill = GST_DEBUG_FUNCPTR (gst_turbine_src_fill);
+  base_class->fixate = GST_DEBUG_FUNCPTR(gst_turbine_src_fixate);
+  base_class->set_caps = GST_DEBUG_FUNCPTR(gst_turbine_src_set_caps);
+  base_class->start = GST_DEBUG_FUNCPTR(gst_turbine_src_start);
+  base_class->stop = GST_DEBUG_FUNCPTR(gst_turbine_src_stop);
+  base_class->get_times = GST_DEBUG_FUNCPTR(gst_turbine_src_get_times);
+  push_class->fill = GST_DEBUG_FUNCPTR(gst_turbine_src_fill);
 
-  gst_type_mark_as_plugin_api (gst_turbine_src_path_get_type (),
-      static_cast<GstPluginAPIFlags> (0));
-  gst_type_mark_as_plugin_api (gst_turbine_src_sky_get_type (),
-      static_cast<GstPluginAPIFlags> (0));
-  gst_type_mark_as_plugin_api (gst_turbine_src_terrain_get_type (),
-      static_cast<GstPluginAPIFlags> (0));
+  gst_type_mark_as_plugin_api(gst_turbine_src_path_get_type(), static_cast<GstPluginAPIFlags>(0));
+  gst_type_mark_as_plugin_api(gst_turbine_src_sky_get_type(), static_cast<GstPluginAPIFlags>(0));
+  gst_type_mark_as_plugin_api(gst_turbine_src_terrain_get_type(),
+                              static_cast<GstPluginAPIFlags>(0));
 }
 
-static void
-gst_turbine_src_init (GstTurbineSrc *self)
-{
-  self->state = new SrcState ();
-  gst_video_info_init (&self->state->info);
-  gst_base_src_set_format (GST_BASE_SRC (self), GST_FORMAT_TIME);
+static void gst_turbine_src_init(GstTurbineSrc* self) {
+  self->state = new SrcState();
+  gst_video_info_init(&self->state->info);
+  gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
 }

@@ -5,10 +5,10 @@
 
 G_BEGIN_DECLS
 
-#define GST_TYPE_TURBINE_SRC (gst_turbine_src_get_type ())
-G_DECLARE_FINAL_TYPE (GstTurbineSrc, gst_turbine_src, GST, TURBINE_SRC, GstPushSrc)
+#define GST_TYPE_TURBINE_SRC (gst_turbine_src_get_type())
+G_DECLARE_FINAL_TYPE(GstTurbineSrc, gst_turbine_src, GST, TURBINE_SRC, GstPushSrc)
 
-GST_ELEMENT_REGISTER_DECLARE (turbinesrc);
+GST_ELEMENT_REGISTER_DECLARE(turbinesrc);
 
 G_END_DECLS
 

@@ -13,11 +13,11 @@ G_BEGIN_DECLS
 #define GST_TURBINE_NAV_ATTITUDE_EVENT_NAME "turbinenav-attitude"
 
 /* Roll positive = right side down, pitch positive = nose up, degrees. */
-GstEvent *gst_turbine_nav_attitude_event_new (gdouble roll_deg, gdouble pitch_deg);
+GstEvent* gst_turbine_nav_attitude_event_new(gdouble roll_deg, gdouble pitch_deg);
 
 /* TRUE, with the angles, when `event` is an attitude event. */
-gboolean gst_turbine_nav_attitude_event_parse (GstEvent *event, gdouble *roll_deg,
-                                               gdouble *pitch_deg);
+gboolean gst_turbine_nav_attitude_event_parse(GstEvent* event, gdouble* roll_deg,
+                                              gdouble* pitch_deg);
 
 G_END_DECLS
 

@@ -36,20 +36,20 @@ typedef struct _GstTurbineNavMeta GstTurbineNavMeta;
 struct _GstTurbineNavMeta {
   GstMeta meta;
 
-  guint64 frame;  /* frames the element has seen since it started, from 0 */
-  guint flags;    /* GstTurbineNavFlags */
-  gint width;     /* size of the frame the coordinates refer to */
+  guint64 frame; /* frames the element has seen since it started, from 0 */
+  guint flags;   /* GstTurbineNavFlags */
+  gint width;    /* size of the frame the coordinates refer to */
   gint height;
 
-  gdouble hub_x, hub_y;                   /* tracked hub */
+  gdouble hub_x, hub_y;                       /* tracked hub */
   gdouble hub_cov_xx, hub_cov_xy, hub_cov_yy; /* its covariance, px^2 */
-  gdouble hub_measured_x, hub_measured_y; /* this frame's detection */
+  gdouble hub_measured_x, hub_measured_y;     /* this frame's detection */
   gdouble tower_top_x, tower_top_y;
-  gdouble tower_width_px;                 /* at the tower's top row */
+  gdouble tower_width_px; /* at the tower's top row */
 
-  gdouble distance_m, distance_sigma_m;   /* horizontal, camera to tower axis, filtered */
-  gdouble yaw_deg, yaw_sigma_deg;         /* relative yaw, > 0: the UAV must move right */
-  gdouble blades_deg[3];                  /* image angles from up, clockwise, [0, 360) */
+  gdouble distance_m, distance_sigma_m; /* horizontal, camera to tower axis, filtered */
+  gdouble yaw_deg, yaw_sigma_deg;       /* relative yaw, > 0: the UAV must move right */
+  gdouble blades_deg[3];                /* image angles from up, clockwise, [0, 360) */
   guint n_blades;
   gdouble rotor_phase_deg;
 
@@ -60,23 +60,23 @@ struct _GstTurbineNavMeta {
   gdouble proc_ms; /* time turbinenav spent on the frame */
 };
 
-GType gst_turbine_nav_meta_api_get_type (void);
-#define GST_TURBINE_NAV_META_API_TYPE (gst_turbine_nav_meta_api_get_type ())
+GType gst_turbine_nav_meta_api_get_type(void);
+#define GST_TURBINE_NAV_META_API_TYPE (gst_turbine_nav_meta_api_get_type())
 
-const GstMetaInfo *gst_turbine_nav_meta_get_info (void);
-#define GST_TURBINE_NAV_META_INFO (gst_turbine_nav_meta_get_info ())
+const GstMetaInfo* gst_turbine_nav_meta_get_info(void);
+#define GST_TURBINE_NAV_META_INFO (gst_turbine_nav_meta_get_info())
 
 #define gst_buffer_get_turbine_nav_meta(b) \
-  ((GstTurbineNavMeta *) gst_buffer_get_meta ((b), GST_TURBINE_NAV_META_API_TYPE))
+  ((GstTurbineNavMeta*)gst_buffer_get_meta((b), GST_TURBINE_NAV_META_API_TYPE))
 
 /* Adds a meta with every value unknown (NaN), task SEARCH, zero command. */
-GstTurbineNavMeta *gst_buffer_add_turbine_nav_meta (GstBuffer *buffer);
+GstTurbineNavMeta* gst_buffer_add_turbine_nav_meta(GstBuffer* buffer);
 
 /* "SEARCH", "T1", "T2", "T3", "ARRIVED" */
-const gchar *gst_turbine_nav_task_to_string (GstTurbineNavTask task);
+const gchar* gst_turbine_nav_task_to_string(GstTurbineNavTask task);
 
 /* TRUE when the command asks for any translation (not a hold or a pure turn). */
-gboolean gst_turbine_nav_meta_translates (const GstTurbineNavMeta *meta);
+gboolean gst_turbine_nav_meta_translates(const GstTurbineNavMeta* meta);
 
 G_END_DECLS
 

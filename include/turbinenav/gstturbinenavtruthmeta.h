@@ -20,23 +20,23 @@ struct _GstTurbineNavTruthMeta {
   gboolean hub_visible;
   gdouble hub_x, hub_y;
   gdouble tower_top_x, tower_top_y;
-  gdouble distance_m;  /* horizontal, camera to tower axis */
-  gdouble yaw_deg;     /* relative yaw, DESIGN.md's sign */
+  gdouble distance_m; /* horizontal, camera to tower axis */
+  gdouble yaw_deg;    /* relative yaw, DESIGN.md's sign */
   gdouble blades_deg[3];
   /* Vehicle (camera) pose in the world: x east, y north, z up, heading in compass degrees. */
   gdouble x_m, y_m, z_m, heading_deg, roll_deg, pitch_deg;
 };
 
-GType gst_turbine_nav_truth_meta_api_get_type (void);
-#define GST_TURBINE_NAV_TRUTH_META_API_TYPE (gst_turbine_nav_truth_meta_api_get_type ())
+GType gst_turbine_nav_truth_meta_api_get_type(void);
+#define GST_TURBINE_NAV_TRUTH_META_API_TYPE (gst_turbine_nav_truth_meta_api_get_type())
 
-const GstMetaInfo *gst_turbine_nav_truth_meta_get_info (void);
-#define GST_TURBINE_NAV_TRUTH_META_INFO (gst_turbine_nav_truth_meta_get_info ())
+const GstMetaInfo* gst_turbine_nav_truth_meta_get_info(void);
+#define GST_TURBINE_NAV_TRUTH_META_INFO (gst_turbine_nav_truth_meta_get_info())
 
 #define gst_buffer_get_turbine_nav_truth_meta(b) \
-  ((GstTurbineNavTruthMeta *) gst_buffer_get_meta ((b), GST_TURBINE_NAV_TRUTH_META_API_TYPE))
+  ((GstTurbineNavTruthMeta*)gst_buffer_get_meta((b), GST_TURBINE_NAV_TRUTH_META_API_TYPE))
 
-GstTurbineNavTruthMeta *gst_buffer_add_turbine_nav_truth_meta (GstBuffer *buffer);
+GstTurbineNavTruthMeta* gst_buffer_add_turbine_nav_truth_meta(GstBuffer* buffer);
 
 G_END_DECLS
 

@@ -13,9 +13,15 @@ namespace {
 enum Kind { kPacked, kLuma, kChromaU, kChromaV, kChromaUV };
 
 // BT.601, studio range: what cameras and encoders deliver as I420/NV12.
-double luma(Rgb c) { return 16.0 + 0.257 * c.r + 0.504 * c.g + 0.098 * c.b; }
-double chroma_u(Rgb c) { return 128.0 - 0.148 * c.r - 0.291 * c.g + 0.439 * c.b; }
-double chroma_v(Rgb c) { return 128.0 + 0.439 * c.r - 0.368 * c.g - 0.071 * c.b; }
+double luma(Rgb c) {
+  return 16.0 + 0.257 * c.r + 0.504 * c.g + 0.098 * c.b;
+}
+double chroma_u(Rgb c) {
+  return 128.0 - 0.148 * c.r - 0.291 * c.g + 0.439 * c.b;
+}
+double chroma_v(Rgb c) {
+  return 128.0 + 0.439 * c.r - 0.368 * c.g - 0.071 * c.b;
+}
 
 // Sub-pixel coordinates for OpenCV's drawing functions.
 constexpr int kShift = 4;
@@ -25,7 +31,9 @@ cv::Point fixed(cv::Point2d p, double scale) {
           static_cast<int>(std::lround(p.y * scale * kOne))};
 }
 
-bool finite(cv::Point2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(cv::Point2d p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 }  // namespace
 

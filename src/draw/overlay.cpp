@@ -18,7 +18,9 @@ constexpr Rgb kBox{255, 255, 255};
 constexpr Rgb kCommand{255, 0, 255};
 constexpr Rgb kText{255, 255, 255};
 
-cv::Point2d pt(cv::Point2f p) { return {p.x, p.y}; }
+cv::Point2d pt(cv::Point2f p) {
+  return {p.x, p.y};
+}
 
 void draw_segments(Canvas& c, const Detection& d, const std::vector<int>& indices, Rgb colour,
                    int thickness) {
@@ -39,8 +41,7 @@ void draw_hub(Canvas& c, const NavFrame& f, int thick) {
   c.circle(h, 2.0 * thick, kTracked, -1);
   if (f.hub_covariance.allFinite()) {
     // Principal axes of the symmetric 2x2 covariance, in closed form.
-    const double a = f.hub_covariance(0, 0), b = f.hub_covariance(0, 1),
-                 d = f.hub_covariance(1, 1);
+    const double a = f.hub_covariance(0, 0), b = f.hub_covariance(0, 1), d = f.hub_covariance(1, 1);
     const double mean = 0.5 * (a + d), spread = std::hypot(0.5 * (a - d), b);
     const double major = 3.0 * std::sqrt(std::max(0.0, mean + spread));
     const double minor = 3.0 * std::sqrt(std::max(0.0, mean - spread));
@@ -83,7 +84,8 @@ void draw_overlay(Canvas& c, const NavFrame& f, const Detection& d, const Guidan
                   double focal_px) {
   const int thick = std::max(1, c.height() / 360);
   if (const Tower* t = d.tower()) draw_segments(c, d, t->lines, kTower, thick);
-  for (const Blade& b : d.blades) draw_segments(c, d, b.lines, kBlade, thick);
+  for (const Blade& b : d.blades)
+    draw_segments(c, d, b.lines, kBlade, thick);
 
   if (focal_px > 0.0) {
     const double half = focal_px * std::tan(deg2rad(g.box_deg));

@@ -239,9 +239,9 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
       // beyond it.
       const float evidence = std::min(edges[i].length_sum, edges[j].length_sum);
       const float exterior = std::abs(a.left - b.right);
-      pairs.push_back(
-          {i, j, evidence / (1.f + exterior / static_cast<float>(params.exterior_grey_scale)), a,
-           b, exterior});
+      pairs.push_back({i, j,
+                       evidence / (1.f + exterior / static_cast<float>(params.exterior_grey_scale)),
+                       a, b, exterior});
     }
   }
   // The silhouette is the outermost pair: a shading line or shadow boundary on the tower
@@ -252,10 +252,10 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   for (Pair& p : pairs) {
     for (const Pair& q : pairs) {
       if (&p == &q || q.exterior >= p.exterior) continue;
-      const bool wider_left = q.last == p.last && q.first < p.first &&
-                              std::abs(q.a.right - p.a.left) < same_surface;
-      const bool wider_right = q.first == p.first && q.last > p.last &&
-                               std::abs(q.b.left - p.b.right) < same_surface;
+      const bool wider_left =
+          q.last == p.last && q.first < p.first && std::abs(q.a.right - p.a.left) < same_surface;
+      const bool wider_right =
+          q.first == p.first && q.last > p.last && std::abs(q.b.left - p.b.right) < same_surface;
       if (wider_left || wider_right) p.score = std::min(p.score, 0.99f * q.score);
     }
   }

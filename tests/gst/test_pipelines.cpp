@@ -95,13 +95,14 @@ std::map<std::string, std::vector<Sample>> run(const std::string& description,
   if (got_eos) {
   } else if (GstMessage* msg = gst_bus_timed_pop_filtered(
                  bus, 30 * GST_SECOND,
-          static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR))) {
+                 static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR))) {
     EXPECT_EQ(GST_MESSAGE_TYPE(msg), GST_MESSAGE_EOS);
     gst_message_unref(msg);
   } else {
     ADD_FAILURE() << "no EOS within 30 s";
   }
-  for (GstAppSink* s : open) gst_object_unref(s);
+  for (GstAppSink* s : open)
+    gst_object_unref(s);
   gst_object_unref(bus);
   gst_element_set_state(pipeline, GST_STATE_NULL);
   gst_object_unref(pipeline);
@@ -117,10 +118,10 @@ double median(std::vector<double> v) {
 }  // namespace
 
 TEST(Pipelines, TurbinesrcToTurbinenavFindsTheHubItDrew) {
-  auto got = run(
-      "turbinesrc num-buffers=40 distance=50 yaw=-12 ! video/x-raw,format=NV12 ! turbinenav ! "
-      "appsink name=out",
-      {"out"});
+  auto got =
+      run("turbinesrc num-buffers=40 distance=50 yaw=-12 ! video/x-raw,format=NV12 ! turbinenav ! "
+          "appsink name=out",
+          {"out"});
   const std::vector<Sample>& s = got["out"];
   ASSERT_EQ(s.size(), 40u);
   std::vector<double> hub;
@@ -141,10 +142,11 @@ TEST(Pipelines, TurbinesrcToTurbinenavFindsTheHubItDrew) {
   // The rotor left of the axis: the UAV must move left, so yaw < 0 like the truth's.
   EXPECT_LT(last.truth.yaw_deg, 0.0);
   EXPECT_LT(last.nav.yaw_deg, 0.0);
-  std::printf("turbinesrc ! turbinenav: detected %d/40, hub median %.2f px, last distance %.1f m "
-              "(truth %.1f), yaw %.1f deg (truth %.1f)\n",
-              detected, median(hub), last.nav.distance_m, last.truth.distance_m, last.nav.yaw_deg,
-              last.truth.yaw_deg);
+  std::printf(
+      "turbinesrc ! turbinenav: detected %d/40, hub median %.2f px, last distance %.1f m "
+      "(truth %.1f), yaw %.1f deg (truth %.1f)\n",
+      detected, median(hub), last.nav.distance_m, last.truth.distance_m, last.nav.yaw_deg,
+      last.truth.yaw_deg);
 }
 
 TEST(Pipelines, MetaSurvivesTeeQueueVideoconvertAndVideoscaleWithScaledCoordinates) {
@@ -193,13 +195,15 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    for (std::string cell; std::getline(ss, cell, ',');)
+      cells.push_back(cell);
     if (header.empty()) {
       header = cells;
       continue;
     }
     std::map<std::string, std::string> row;
-    for (size_t i = 0; i < cells.size() && i < header.size(); ++i) row[header[i]] = cells[i];
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      row[header[i]] = cells[i];
     rows.push_back(row);
   }
   return rows;
@@ -211,17 +215,18 @@ TEST(Pipelines, FileSourceClipIsMeasuredAgainstItsGroundTruth) {
   const std::string dir = ::testing::TempDir();
   const std::string clip = dir + "turbinenav-clip.avi", truth = dir + "turbinenav-clip.csv";
   // Encode a rendered approach with plugins-good (JPEG in AVI), the truth beside it.
-  auto encoded = run("turbinesrc path=approach distance=65 yaw=25 end-distance=35 speed=2 "
-                     "num-buffers=120 truth-location=" +
-                         truth +
-                         " ! video/x-raw,format=I420,framerate=10/1 ! tee name=t "
-                         "t. ! queue ! jpegenc quality=90 ! avimux ! filesink location=" +
-                         clip + " t. ! queue ! appsink name=count",
-                     {"count"});
+  auto encoded =
+      run("turbinesrc path=approach distance=65 yaw=25 end-distance=35 speed=2 "
+          "num-buffers=120 truth-location=" +
+              truth +
+              " ! video/x-raw,format=I420,framerate=10/1 ! tee name=t "
+              "t. ! queue ! jpegenc quality=90 ! avimux ! filesink location=" +
+              clip + " t. ! queue ! appsink name=count",
+          {"count"});
   ASSERT_EQ(encoded["count"].size(), 120u);
-  auto decoded = run("filesrc location=" + clip +
-                         " ! decodebin ! videoconvert ! turbinenav ! appsink name=out",
-                     {"out"});
+  auto decoded = run(
+      "filesrc location=" + clip + " ! decodebin ! videoconvert ! turbinenav ! appsink name=out",
+      {"out"});
   const auto& s = decoded["out"];
   const auto rows = read_csv(truth);
   ASSERT_EQ(rows.size(), 120u);
@@ -247,11 +252,12 @@ TEST(Pipelines, FileSourceClipIsMeasuredAgainstItsGroundTruth) {
       }
     }
   }
-  std::printf("file source (JPEG/AVI, 120 frames 480x270): hub found %d, median error %.2f px; "
-              "distance on %zu frames, median error %.1f %%; yaw on %zu frames, median error "
-              "%.1f deg, sign right %d/%d\n",
-              detected, median(hub), distance.size(), median(distance), yaw.size(), median(yaw),
-              sign_right, signed_frames);
+  std::printf(
+      "file source (JPEG/AVI, 120 frames 480x270): hub found %d, median error %.2f px; "
+      "distance on %zu frames, median error %.1f %%; yaw on %zu frames, median error "
+      "%.1f deg, sign right %d/%d\n",
+      detected, median(hub), distance.size(), median(distance), yaw.size(), median(yaw), sign_right,
+      signed_frames);
   EXPECT_GE(detected, 108);  // 90 %
   EXPECT_LT(median(hub), 2.5);
   EXPECT_GE(distance.size(), 60u);

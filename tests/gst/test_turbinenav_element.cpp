@@ -151,9 +151,9 @@ TEST(TurbineNavElement, PropertiesHaveRangesDefaultsAndBlurbs) {
   EXPECT_GE(ours, 60);
 
   // DESIGN.md's contract names.
-  for (const char* name : {"hfov", "focal-length", "tower-top-diameter", "tower-base-diameter",
-                           "tower-height", "hub-offset", "desired-distance", "yaw-tolerance",
-                           "overlay", "telemetry-location"})
+  for (const char* name :
+       {"hfov", "focal-length", "tower-top-diameter", "tower-base-diameter", "tower-height",
+        "hub-offset", "desired-distance", "yaw-tolerance", "overlay", "telemetry-location"})
     EXPECT_NE(g_object_class_find_property(G_OBJECT_GET_CLASS(harness.element()), name), nullptr)
         << name;
 
@@ -162,8 +162,8 @@ TEST(TurbineNavElement, PropertiesHaveRangesDefaultsAndBlurbs) {
   double d = 0.0;
   gboolean overlay = FALSE;
   int votes = 0;
-  g_object_get(harness.element(), "desired-distance", &d, "overlay", &overlay, "vote-limit",
-               &votes, nullptr);
+  g_object_get(harness.element(), "desired-distance", &d, "overlay", &overlay, "vote-limit", &votes,
+               nullptr);
   EXPECT_EQ(d, 42.0);
   EXPECT_TRUE(overlay);
   EXPECT_EQ(votes, 4);
@@ -197,8 +197,8 @@ TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
     int found = 0;
     for (int i = 0; i < 5; ++i) {
       if (send_attitude) {
-        EXPECT_TRUE(gst_harness_push_upstream_event(
-            harness.h, gst_turbine_nav_attitude_event_new(15.0, 0.0)));
+        EXPECT_TRUE(gst_harness_push_upstream_event(harness.h,
+                                                    gst_turbine_nav_attitude_event_new(15.0, 0.0)));
       }
       GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
       const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
@@ -244,8 +244,8 @@ TEST(TurbineNavElement, TrackTimeComesFromTimestampsNotFrameCounts) {
       gst_buffer_unref(harness.run(hub.bgr, GST_VIDEO_FORMAT_GRAY8, t));
     for (int i = 1; i <= 200; ++i, t += spacing) {
       GstBuffer* out = harness.run(empty.bgr, GST_VIDEO_FORMAT_GRAY8, t);
-      const bool tracking = gst_buffer_get_turbine_nav_meta(out)->flags &
-                            GST_TURBINE_NAV_FLAG_TRACKING;
+      const bool tracking =
+          gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_TRACKING;
       gst_buffer_unref(out);
       if (!tracking) return i;
     }
@@ -304,9 +304,9 @@ TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
 }
 
 TEST(TurbineNavElement, TinyAndOddFramesPassWithAMetaAndNoDetection) {
-  for (const cv::Size size : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(7, 3), cv::Size(3, 7),
-                              cv::Size(23, 23), cv::Size(401, 1), cv::Size(1, 301),
-                              cv::Size(33, 19)}) {
+  for (const cv::Size size :
+       {cv::Size(1, 1), cv::Size(2, 2), cv::Size(7, 3), cv::Size(3, 7), cv::Size(23, 23),
+        cv::Size(401, 1), cv::Size(1, 301), cv::Size(33, 19)}) {
     for (GstVideoFormat format : kFormats) {
       SCOPED_TRACE(std::to_string(size.width) + "x" + std::to_string(size.height) + " " +
                    gst_video_format_to_string(format));
@@ -374,7 +374,8 @@ TEST(TurbineNavElement, TelemetryHasOneFlushedLinePerFrameWithNullForUnknown) {
     // Flushed per frame: readable while the element still runs.
     std::ifstream live(path);
     std::vector<std::string> lines;
-    for (std::string line; std::getline(live, line);) lines.push_back(line);
+    for (std::string line; std::getline(live, line);)
+      lines.push_back(line);
     ASSERT_EQ(lines.size(), 4u);
     EXPECT_EQ(lines[0].rfind("{\"frame\": 0, \"pts\": 0, \"detected\": false", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find("\"hub\": null"), std::string::npos);
@@ -395,9 +396,8 @@ TEST(TurbineNavElement, UnwritableTelemetryLocationIsAClearError) {
   ASSERT_EQ(error, nullptr);
   gst_element_set_state(p, GST_STATE_PLAYING);
   GstBus* bus = gst_element_get_bus(p);
-  GstMessage* msg = gst_bus_timed_pop_filtered(bus, 10 * GST_SECOND,
-                                               static_cast<GstMessageType>(GST_MESSAGE_ERROR |
-                                                                           GST_MESSAGE_EOS));
+  GstMessage* msg = gst_bus_timed_pop_filtered(
+      bus, 10 * GST_SECOND, static_cast<GstMessageType>(GST_MESSAGE_ERROR | GST_MESSAGE_EOS));
   ASSERT_NE(msg, nullptr);
   ASSERT_EQ(GST_MESSAGE_TYPE(msg), GST_MESSAGE_ERROR);
   GError* err = nullptr;

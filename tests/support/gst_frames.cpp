@@ -87,7 +87,6 @@ class GstInit : public ::testing::Environment {
  public:
   void SetUp() override { gst_init(nullptr, nullptr); }
 };
-const ::testing::Environment* const kGstInit =
-    ::testing::AddGlobalTestEnvironment(new GstInit);
+const ::testing::Environment* const kGstInit = ::testing::AddGlobalTestEnvironment(new GstInit);
 
 }  // namespace

@@ -36,7 +36,7 @@ struct NavFrame {
   TrackState track = TrackState::kNone;
   bool tracking() const { return track == TrackState::kTracking || track == TrackState::kCoasting; }
 
-  Eigen::Vector2d hub{NAN, NAN};           // tracked
+  Eigen::Vector2d hub{NAN, NAN};  // tracked
   Eigen::Matrix2d hub_covariance = Eigen::Matrix2d::Constant(NAN);
   Eigen::Vector2d hub_measured{NAN, NAN};  // this frame's detection
   Eigen::Vector2d tower_top{NAN, NAN};

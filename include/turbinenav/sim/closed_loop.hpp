@@ -26,7 +26,7 @@ struct LoopParams {
   double frame_rate_hz = 10.0;
   double max_time_s = 240.0;
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
-  NavigatorParams navigator;  // its turbine model is replaced by run_closed_loop's `model`
+  NavigatorParams navigator;   // its turbine model is replaced by run_closed_loop's `model`
   VehicleParams vehicle;
 };
 
