@@ -4,6 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
+scripts/test-deps.sh
 status=0
 meson test -C build --print-errorlogs "$@" | tee build/meson-test.out || status=$?
 ok=$(awk '/^Ok:/ {print $2}' build/meson-test.out)

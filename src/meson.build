@@ -30,6 +30,9 @@ core_sources = files(
   'estimation/tower_edges.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
+  'mavlink/codec.cpp',
+  'mavlink/messages.cpp',
+  'mavlink/signing.cpp',
   'nav/navigator.cpp',
   'nav/telemetry.cpp',
   'sim/closed_loop.cpp',
@@ -38,7 +41,7 @@ core_sources = files(
   'tracking/scalar_filter.cpp',
 )
 
-core_deps = [opencv_dep, eigen_dep]
+core_deps = [opencv_dep, eigen_dep, glib_dep]
 
 turbinenav_core = static_library('turbinenav-core', core_sources,
   include_directories : public_inc,

@@ -21,6 +21,7 @@ unit_tests = {
   'estimation' : 'unit/test_estimation.cpp',
   'tracking' : 'unit/test_tracking.cpp',
   'guidance' : 'unit/test_guidance.cpp',
+  'mavlink' : 'unit/test_mavlink.cpp',
 }
 foreach name, source : unit_tests
   exe = executable('test-' + name, source, dependencies : [support_dep])
@@ -69,3 +70,13 @@ if get_option('benchmarks')
   executable('bench-element', 'bench/bench_element.cpp',
     dependencies : [gst_support_dep, dependency('gstreamer-app-1.0')])
 endif
+
+# node-mavlink, installed by the test setup (scripts/test-deps.sh) into the build tree.
+node = find_program('node', required : false)
+node_env = environment()
+node_env.set('TURBINENAV_NODE', node.found() ? node.full_path() : '')
+node_env.set('TURBINENAV_MAVLINK_SCRIPTS', meson.current_source_dir() / 'mavlink')
+node_env.set('NODE_PATH', meson.project_build_root() / 'node' / 'node_modules')
+test('node-mavlink', executable('test-node-mavlink', 'mavlink/test_node_mavlink.cpp',
+    dependencies : [support_dep]),
+  env : node_env, suite : 'mavlink', timeout : 120)
