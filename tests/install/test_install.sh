@@ -28,14 +28,17 @@ out=$("$stage/read_meta" "turbinesrc num-buffers=5 distance=50 ! turbinenav name
 [ "$(grep -c '^frame' <<<"$out")" -eq 5 ] || { echo "installed reader printed: $out"; exit 1; }
 
 # The installed plugin, as a user sees it.
-gst-inspect-1.0 "$plugin" | grep -q 'turbinenav: Wind turbine navigation' || { echo "plugin listing lacks turbinenav"; exit 1; }
-gst-inspect-1.0 "$plugin" | grep -q 'turbinesrc: Wind turbine scene source' || { echo "plugin listing lacks turbinesrc"; exit 1; }
+# (captured first: grep -q closing the pipe early would fail the pipeline under pipefail)
+listing=$(gst-inspect-1.0 "$plugin")
+grep -q 'turbinenav: Wind turbine navigation' <<<"$listing" || { echo "plugin listing lacks turbinenav"; exit 1; }
+grep -q 'turbinesrc: Wind turbine scene source' <<<"$listing" || { echo "plugin listing lacks turbinesrc"; exit 1; }
 inspect=$(gst-inspect-1.0 turbinenav)
 for prop in hfov focal-length tower-top-diameter tower-base-diameter tower-height hub-offset \
     desired-distance yaw-tolerance overlay telemetry-location updates; do
   grep -q "^  $prop " <<<"$inspect" || { echo "gst-inspect shows no property $prop"; exit 1; }
 done
 grep -q 'Horizontal field of view of the camera' <<<"$inspect" || { echo "no blurb for hfov"; exit 1; }
-tr -s ' ' <<<"$inspect" | grep -q 'Range: 1 - 179 Default: 60' || { echo "no range for hfov"; exit 1; }
-gst-inspect-1.0 turbinesrc | grep -q '(1): approach' || { echo "turbinesrc path enum missing"; exit 1; }
+grep -q 'Range: 1 - 179 Default: 60' <<<"$(tr -s ' ' <<<"$inspect")" || { echo "no range for hfov"; exit 1; }
+src_inspect=$(gst-inspect-1.0 turbinesrc)
+grep -q '(1): approach' <<<"$src_inspect" || { echo "turbinesrc path enum missing"; exit 1; }
 echo "install ok: $plugin, $pc"
