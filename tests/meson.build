@@ -22,6 +22,7 @@ unit_tests = {
   'tracking' : 'unit/test_tracking.cpp',
   'guidance' : 'unit/test_guidance.cpp',
   'mavlink' : 'unit/test_mavlink.cpp',
+  'autopilot-session' : 'unit/test_autopilot_session.cpp',
 }
 foreach name, source : unit_tests
   exe = executable('test-' + name, source, dependencies : [support_dep])

@@ -1,0 +1,117 @@
+// The onboard computer's side of the MAVLink conversation with the autopilot,
+// without any I/O of its own: it is told the newest vision command and the
+// time, and says what to send (HEARTBEAT at 1 Hz, SET_POSITION_TARGET_LOCAL_NED
+// at the set-point rate); it is given what arrived and reports the autopilot's
+// state (mode, armed, attitude, acknowledgements, texts, heartbeat lost).
+//
+// The safety rules live here, so they are tested without a device:
+//   - a set-point moves the UAV only for a fresh command (younger than the
+//     timeout) with a tracked target; otherwise it is a hold (zero velocity);
+//   - with require_guided, nothing is commanded unless the autopilot's last
+//     heartbeat (within the heartbeat timeout) says GUIDED and armed;
+//   - every command is clamped to the maximum speeds and yaw rate.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "turbinenav/mavlink/codec.hpp"
+
+namespace turbinenav {
+
+struct SessionParams {
+  std::uint8_t system_id = 1, component_id = 191;  // 191: MAV_COMP_ID_ONBOARD_COMPUTER
+  std::uint8_t target_system = 1, target_component = 1;
+  double rate_hz = 10.0;             // set-points per second
+  double command_timeout_s = 0.5;    // older commands are stale: hold
+  double heartbeat_timeout_s = 3.0;  // the autopilot is lost after this long without one
+  bool require_guided = true;
+  double max_forward = 3.0, max_lateral = 3.0, max_vertical = 1.5;  // m/s
+  double max_yaw_rate = 30.0;                                       // deg/s
+  std::optional<mavlink::SigningKey> signing_key;
+};
+
+// What turbinenav asked for on its newest frame.
+struct VisionCommand {
+  double time_s = -1.0;  // when it arrived (the session's clock); < 0: never
+  bool tracked = false;  // the meta had a tracked target
+  double forward = 0.0, right = 0.0, down = 0.0;  // m/s, body frame
+  double yaw_rate = 0.0;                          // deg/s, > 0 turns right
+};
+
+struct SessionEvent {
+  enum class Kind {
+    kAutopilotFound,
+    kAutopilotLost,
+    kModeChanged,
+    kAttitude,
+    kStatusText,
+    kCommandAck
+  };
+  explicit SessionEvent(Kind k) : kind(k) {}
+  Kind kind;
+  double roll_deg = 0.0, pitch_deg = 0.0;  // kAttitude
+  std::uint32_t custom_mode = 0;           // kModeChanged, kAutopilotFound
+  bool armed = false, guided = false;
+  std::string text;  // kStatusText
+  std::uint8_t severity = 0;
+  std::uint16_t command = 0;  // kCommandAck
+  std::uint8_t result = 0;
+};
+
+// What went out in the last tick, for logs and tests.
+enum class SetpointKind { kNone, kMotion, kHold };
+
+class AutopilotSession {
+ public:
+  explicit AutopilotSession(const SessionParams& params);
+
+  void set_params(const SessionParams& params);
+  const SessionParams& params() const { return params_; }
+
+  void set_command(const VisionCommand& command) { command_ = command; }
+  // The stream stops (EOS, pause): from now on only holds, until a new command arrives.
+  void stop_commands() { command_.time_s = -1.0; }
+
+  // Appends what is due at `now_s` to `out` (heartbeat, set-point). Returns what set-point
+  // (if any) went out.
+  SetpointKind tick(double now_s, std::vector<std::uint8_t>& out);
+  // Appends one hold set-point now, whatever the schedule (EOS, stop).
+  void send_hold(double now_s, std::vector<std::uint8_t>& out);
+
+  // Bytes from the autopilot.
+  void receive(const std::uint8_t* data, std::size_t n, double now_s);
+  // Events since the last call, oldest first.
+  std::vector<SessionEvent> take_events();
+
+  bool autopilot_alive(double now_s) const;
+  bool guided_and_armed(double now_s) const;
+  const mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
+  std::uint64_t motion_setpoints() const { return motion_; }
+  std::uint64_t hold_setpoints() const { return holds_; }
+
+ private:
+  void encode_setpoint(const VisionCommand* motion, double now_s, std::vector<std::uint8_t>& out);
+  void check_heartbeat(double now_s);
+
+  SessionParams params_;
+  mavlink::Encoder encoder_;
+  mavlink::Parser parser_;
+  std::vector<mavlink::Frame> frames_;
+  VisionCommand command_;
+  double boot_s_ = -1.0;
+  double next_heartbeat_s_ = 0.0, next_setpoint_s_ = 0.0;
+  // The autopilot, from its heartbeats.
+  double last_heartbeat_s_ = -1.0;
+  bool alive_ = false;
+  std::uint32_t custom_mode_ = 0;
+  bool armed_ = false;
+  bool have_mode_ = false;
+  std::deque<SessionEvent> events_;
+  std::uint64_t motion_ = 0, holds_ = 0;
+};
+
+}  // namespace turbinenav

@@ -1,0 +1,173 @@
+#include "turbinenav/autopilot/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "turbinenav/angles.hpp"
+
+namespace turbinenav {
+
+using namespace mavlink;
+
+namespace {
+
+double clamp_abs(double v, double limit) {
+  if (!std::isfinite(v)) return 0.0;
+  return std::clamp(v, -limit, limit);
+}
+
+}  // namespace
+
+AutopilotSession::AutopilotSession(const SessionParams& params)
+    : params_(params), encoder_(params.system_id, params.component_id) {
+  encoder_.set_signing(params.signing_key);
+  parser_.set_signing(params.signing_key);
+}
+
+void AutopilotSession::set_params(const SessionParams& params) {
+  const bool identity_changed = params.system_id != params_.system_id ||
+                                params.component_id != params_.component_id ||
+                                params.signing_key != params_.signing_key;
+  params_ = params;
+  if (identity_changed) {
+    encoder_ = Encoder(params.system_id, params.component_id);
+    encoder_.set_signing(params.signing_key);
+    parser_.set_signing(params.signing_key);
+  }
+}
+
+bool AutopilotSession::autopilot_alive(double now_s) const {
+  return last_heartbeat_s_ >= 0.0 && now_s - last_heartbeat_s_ <= params_.heartbeat_timeout_s;
+}
+
+bool AutopilotSession::guided_and_armed(double now_s) const {
+  return autopilot_alive(now_s) && have_mode_ && armed_ && custom_mode_ == kCopterModeGuided;
+}
+
+void AutopilotSession::encode_setpoint(const VisionCommand* motion, double now_s,
+                                       std::vector<std::uint8_t>& out) {
+  SetPositionTargetLocalNed sp;
+  sp.time_boot_ms = static_cast<std::uint32_t>(std::max(0.0, (now_s - boot_s_) * 1000.0));
+  sp.target_system = params_.target_system;
+  sp.target_component = params_.target_component;
+  sp.coordinate_frame = kFrameBodyOffsetNed;
+  sp.type_mask = kTypeMaskVelocityYawRate;
+  if (motion) {
+    sp.vx = static_cast<float>(clamp_abs(motion->forward, params_.max_forward));
+    sp.vy = static_cast<float>(clamp_abs(motion->right, params_.max_lateral));
+    sp.vz = static_cast<float>(clamp_abs(motion->down, params_.max_vertical));
+    sp.yaw_rate = static_cast<float>(deg2rad(clamp_abs(motion->yaw_rate, params_.max_yaw_rate)));
+    ++motion_;
+  } else {
+    ++holds_;
+  }
+  encoder_.encode(sp, out);
+}
+
+void AutopilotSession::send_hold(double now_s, std::vector<std::uint8_t>& out) {
+  if (boot_s_ < 0.0) boot_s_ = now_s;
+  encode_setpoint(nullptr, now_s, out);
+}
+
+SetpointKind AutopilotSession::tick(double now_s, std::vector<std::uint8_t>& out) {
+  if (boot_s_ < 0.0) boot_s_ = next_heartbeat_s_ = next_setpoint_s_ = now_s;
+  check_heartbeat(now_s);
+  if (now_s >= next_heartbeat_s_) {
+    Heartbeat hb;
+    hb.type = kTypeOnboardController;
+    hb.autopilot = kAutopilotInvalid;
+    hb.system_status = kStateActive;
+    encoder_.encode(hb, out);
+    next_heartbeat_s_ = std::max(next_heartbeat_s_ + 1.0, now_s + 0.5);
+  }
+  if (now_s < next_setpoint_s_) return SetpointKind::kNone;
+  const double period = 1.0 / std::max(0.1, params_.rate_hz);
+  // Keep the cadence, but never burst to catch up after a stall.
+  next_setpoint_s_ = std::max(next_setpoint_s_ + period, now_s + 0.5 * period);
+  // Not GUIDED and armed: the pilot has the UAV; say nothing that could move it.
+  if (params_.require_guided && !guided_and_armed(now_s)) return SetpointKind::kNone;
+  const bool fresh = command_.time_s >= 0.0 && now_s - command_.time_s <= params_.command_timeout_s;
+  if (fresh && command_.tracked) {
+    encode_setpoint(&command_, now_s, out);
+    return SetpointKind::kMotion;
+  }
+  encode_setpoint(nullptr, now_s, out);
+  return SetpointKind::kHold;
+}
+
+void AutopilotSession::check_heartbeat(double now_s) {
+  if (alive_ && !autopilot_alive(now_s)) {
+    alive_ = false;
+    SessionEvent e(SessionEvent::Kind::kAutopilotLost);
+    events_.push_back(e);
+  }
+}
+
+void AutopilotSession::receive(const std::uint8_t* data, std::size_t n, double now_s) {
+  frames_.clear();
+  parser_.feed(data, n, frames_);
+  for (const Frame& f : frames_) {
+    if (f.sysid != params_.target_system) continue;  // another vehicle, or a GCS
+    switch (f.msgid) {
+      case Heartbeat::kId: {
+        const Heartbeat hb = unpack_heartbeat(f.payload);
+        // Heartbeats of cameras, gimbals and GCSs on the link are not the autopilot's.
+        if (hb.autopilot == kAutopilotInvalid || hb.type == kTypeOnboardController) break;
+        last_heartbeat_s_ = now_s;
+        const bool armed = hb.base_mode & kModeFlagSafetyArmed;
+        SessionEvent e(SessionEvent::Kind::kModeChanged);
+        e.custom_mode = hb.custom_mode;
+        e.armed = armed;
+        e.guided = hb.custom_mode == kCopterModeGuided;
+        if (!alive_) {
+          alive_ = true;
+          e.kind = SessionEvent::Kind::kAutopilotFound;
+          events_.push_back(e);
+        } else if (!have_mode_ || hb.custom_mode != custom_mode_ || armed != armed_) {
+          events_.push_back(e);
+        }
+        have_mode_ = true;
+        custom_mode_ = hb.custom_mode;
+        armed_ = armed;
+        break;
+      }
+      case Attitude::kId: {
+        const Attitude a = unpack_attitude(f.payload);
+        SessionEvent e(SessionEvent::Kind::kAttitude);
+        e.roll_deg = rad2deg(a.roll);
+        e.pitch_deg = rad2deg(a.pitch);
+        if (std::isfinite(e.roll_deg) && std::isfinite(e.pitch_deg)) events_.push_back(e);
+        break;
+      }
+      case StatusText::kId: {
+        const StatusText t = unpack_status_text(f.payload);
+        SessionEvent e(SessionEvent::Kind::kStatusText);
+        e.text = t.text;
+        e.severity = t.severity;
+        events_.push_back(e);
+        break;
+      }
+      case CommandAck::kId: {
+        const CommandAck a = unpack_command_ack(f.payload);
+        SessionEvent e(SessionEvent::Kind::kCommandAck);
+        e.command = a.command;
+        e.result = a.result;
+        events_.push_back(e);
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  // A flood of attitudes must not grow memory: keep the newest few hundred events.
+  while (events_.size() > 256)
+    events_.pop_front();
+}
+
+std::vector<SessionEvent> AutopilotSession::take_events() {
+  std::vector<SessionEvent> out(events_.begin(), events_.end());
+  events_.clear();
+  return out;
+}
+
+}  // namespace turbinenav
