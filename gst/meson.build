@@ -41,12 +41,13 @@ endif
 
 gst_plugin = shared_module('gstturbinenav',
   'plugin.cpp',
+  'mavlinksink/gstmavlinksink.cpp',
   'turbinenav/gstturbinenav.cpp',
   'turbinenav/settings.cpp',
   'turbinesrc/gstturbinesrc.cpp',
   'turbinesrc/scene_script.cpp',
   include_directories : include_directories('common'),
-  dependencies : [core_dep, meta_dep, gst_dep, gstbase_dep, gstvideo_dep],
+  dependencies : [core_dep, meta_dep, gst_dep, gstbase_dep, gstvideo_dep, dependency('threads')],
   cpp_args : ['-DPACKAGE="turbinenav"'],
   install : true,
   install_dir : plugin_dir)

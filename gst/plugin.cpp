@@ -1,5 +1,6 @@
 #include <gst/gst.h>
 
+#include "mavlinksink/gstmavlinksink.h"
 #include "turbinenav/gstturbinenav.h"
 #include "turbinenav/gstturbinenavmeta.h"
 #include "turbinenav/gstturbinenavtruthmeta.h"
@@ -11,6 +12,7 @@ static gboolean plugin_init(GstPlugin* plugin) {
   gst_turbine_nav_truth_meta_get_info();
   gboolean ok = GST_ELEMENT_REGISTER(turbinenav, plugin);
   ok &= GST_ELEMENT_REGISTER(turbinesrc, plugin);
+  ok &= GST_ELEMENT_REGISTER(mavlinksink, plugin);
   return ok;
 }
 

@@ -46,6 +46,19 @@ if get_option('benchmarks')
     link_with : test_support)
 endif
 
+# node-mavlink, installed by the test setup (scripts/test-deps.sh) into the build tree.
+node = find_program('node', required : false)
+node_env = environment()
+node_env.set('TURBINENAV_NODE', node.found() ? node.full_path() : '')
+node_env.set('TURBINENAV_MAVLINK_SCRIPTS', meson.current_source_dir() / 'mavlink')
+node_env.set('NODE_PATH', meson.project_build_root() / 'node' / 'node_modules')
+foreach var, value : {
+    'TURBINENAV_NODE' : node.found() ? node.full_path() : '',
+    'TURBINENAV_MAVLINK_SCRIPTS' : meson.current_source_dir() / 'mavlink',
+    'NODE_PATH' : meson.project_build_root() / 'node' / 'node_modules'}
+  gst_test_env.set(var, value)
+endforeach
+
 # The elements, in GstHarness and in real pipelines (the plugin from the build tree).
 gstcheck_dep = dependency('gstreamer-check-1.0')
 gst_test_support = static_library('gst-test-support', 'support/gst_frames.cpp',
@@ -56,9 +69,12 @@ gst_support_dep = declare_dependency(link_whole : gst_test_support,
 gst_tests = {
   'turbinenav-element' : 'gst/test_turbinenav_element.cpp',
   'pipelines' : 'gst/test_pipelines.cpp',
+  'mavlinksink' : 'gst/test_mavlinksink.cpp',
 }
+util_dep = meson.get_compiler('cpp').find_library('util')  # openpty
 foreach name, source : gst_tests
-  exe = executable('test-' + name, source, dependencies : [gst_support_dep])
+  exe = executable('test-' + name, source,
+    dependencies : [gst_support_dep, util_dep, dependency('threads')])
   test(name, exe, suite : 'gst', timeout : 300, env : gst_test_env, depends : [gst_plugin])
 endforeach
 
@@ -72,12 +88,6 @@ if get_option('benchmarks')
     dependencies : [gst_support_dep, dependency('gstreamer-app-1.0')])
 endif
 
-# node-mavlink, installed by the test setup (scripts/test-deps.sh) into the build tree.
-node = find_program('node', required : false)
-node_env = environment()
-node_env.set('TURBINENAV_NODE', node.found() ? node.full_path() : '')
-node_env.set('TURBINENAV_MAVLINK_SCRIPTS', meson.current_source_dir() / 'mavlink')
-node_env.set('NODE_PATH', meson.project_build_root() / 'node' / 'node_modules')
 test('node-mavlink', executable('test-node-mavlink', 'mavlink/test_node_mavlink.cpp',
     dependencies : [support_dep]),
   env : node_env, suite : 'mavlink', timeout : 120)
