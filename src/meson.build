@@ -39,6 +39,7 @@ core_sources = files(
   'nav/navigator.cpp',
   'nav/telemetry.cpp',
   'sim/closed_loop.cpp',
+  'sim/simulated_autopilot.cpp',
   'sim/vehicle.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/scalar_filter.cpp',

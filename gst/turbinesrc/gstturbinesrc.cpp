@@ -31,8 +31,11 @@
 #include "property_table.hpp"
 #include "scene_script.hpp"
 #include "turbinenav/gstturbinenavtruthmeta.h"
+#include "turbinenav/link/link.hpp"
 #include "turbinenav/scene/renderer.hpp"
+#include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/scene/truth_csv.hpp"
+#include "turbinenav/sim/simulated_autopilot.hpp"
 #include "turbinenav/video/write_frame.hpp"
 
 GST_DEBUG_CATEGORY_STATIC(gst_turbine_src_debug);
@@ -44,6 +47,7 @@ GST_DEBUG_CATEGORY_STATIC(gst_turbine_src_debug);
 #define DEFAULT_PROP_SEED 1
 #define DEFAULT_PROP_IS_LIVE FALSE
 #define DEFAULT_PROP_TRUTH_LOCATION NULL
+#define DEFAULT_PROP_TRAJECTORY_LOCATION NULL
 
 enum {
   PROP_0,
@@ -53,6 +57,7 @@ enum {
   PROP_SEED,
   PROP_IS_LIVE,
   PROP_TRUTH_LOCATION,
+  PROP_TRAJECTORY_LOCATION,
   PROP_TABLE
 };
 
@@ -97,6 +102,45 @@ const FieldSpec<SceneScript, bool> kBools[] = {
 const PropertyTable<SceneScript> kProperties = {
     kDoubles, G_N_ELEMENTS(kDoubles), kInts, G_N_ELEMENTS(kInts), kBools, G_N_ELEMENTS(kBools)};
 
+// Simulation mode: turbinesrc is the vehicle the guidance flies.
+struct SimSettings {
+  bool sim = false;
+  int port = 14560;
+  double start_distance_m = 60.0;
+  double start_yaw_deg = 30.0;
+  double start_heading_deg = 0.0;
+  double start_height_m = 0.0;
+  VehicleParams vehicle;
+};
+
+#define SIM_FIELD(type, path) TURBINENAV_FIELD(SimSettings, type, path)
+const FieldSpec<SimSettings, double> kSimDoubles[] = {
+    {"start-distance", "sim: horizontal distance from the tower axis at the start (m)", 5.0, 2000.0,
+     SIM_FIELD(double, start_distance_m)},
+    {"start-yaw", "sim: degrees off the rotor axis at the start (DESIGN.md's sign)", -89.0, 89.0,
+     SIM_FIELD(double, start_yaw_deg)},
+    {"start-heading", "sim: degrees the camera points away from the hub at the start", -180.0,
+     180.0, SIM_FIELD(double, start_heading_deg)},
+    {"start-height", "sim: height above the rotor centre at the start (m)", -100.0, 200.0,
+     SIM_FIELD(double, start_height_m)},
+    {"wind", "sim: standard deviation of the horizontal gusts (m/s)", 0.0, 10.0,
+     SIM_FIELD(double, vehicle.gust_sigma)},
+    {"gimbal-residual", "sim: roll and pitch the gimbal leaves (deg)", 0.0, 20.0,
+     SIM_FIELD(double, vehicle.gimbal_residual_deg)},
+};
+const FieldSpec<SimSettings, int> kSimInts[] = {
+    {"port", "sim: UDP port the vehicle listens on for MAVLink, as ArduPilot SITL", 1, 65535,
+     SIM_FIELD(int, port)},
+};
+const FieldSpec<SimSettings, bool> kSimBools[] = {
+    {"sim", "Be the simulated vehicle: obey MAVLink set-points, render from its pose, live", false,
+     true, SIM_FIELD(bool, sim)},
+};
+#undef SIM_FIELD
+const PropertyTable<SimSettings> kSimProperties = {kSimDoubles, G_N_ELEMENTS(kSimDoubles),
+                                                   kSimInts,    G_N_ELEMENTS(kSimInts),
+                                                   kSimBools,   G_N_ELEMENTS(kSimBools)};
+
 struct SrcState {
   SceneScript script;  // under the object lock
   bool is_live = false;
@@ -108,6 +152,13 @@ struct SrcState {
   PixelFormat format = PixelFormat::kBGR;
   guint64 frames = 0;
   FILE* truth = nullptr;
+
+  SimSettings sim_settings;         // under the object lock
+  std::string trajectory_location;  // under the object lock
+  std::unique_ptr<SimulatedAutopilot> sim;
+  std::unique_ptr<Link> link;
+  FILE* trajectory = nullptr;
+  std::vector<std::uint8_t> io;
 };
 
 bool pixel_format(GstVideoFormat f, PixelFormat& out) {
@@ -225,6 +276,10 @@ static GType gst_turbine_src_terrain_get_type(void) {
   return type;
 }
 
+static guint sim_base() {
+  return kProperties.end(PROP_TABLE);
+}
+
 static void gst_turbine_src_set_property(GObject* object, guint prop_id, const GValue* value,
                                          GParamSpec* pspec) {
   GstTurbineSrc* self = GST_TURBINE_SRC(object);
@@ -251,14 +306,21 @@ static void gst_turbine_src_set_property(GObject* object, guint prop_id, const G
       st.truth_location = s ? s : "";
       break;
     }
+    case PROP_TRAJECTORY_LOCATION: {
+      const gchar* s = g_value_get_string(value);
+      st.trajectory_location = s ? s : "";
+      break;
+    }
     default:
-      if (!kProperties.set(st.script, PROP_TABLE, prop_id, value))
+      if (!kProperties.set(st.script, PROP_TABLE, prop_id, value) &&
+          !kSimProperties.set(st.sim_settings, sim_base(), prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
   }
-  const gboolean live = st.is_live;
+  // The simulated vehicle lives in real time: the sink's rates and timeouts are wall-clock.
+  const gboolean live = st.is_live || st.sim_settings.sim;
   GST_OBJECT_UNLOCK(self);
-  if (prop_id == PROP_IS_LIVE) gst_base_src_set_live(GST_BASE_SRC(self), live);
+  gst_base_src_set_live(GST_BASE_SRC(self), live);
 }
 
 static void gst_turbine_src_get_property(GObject* object, guint prop_id, GValue* value,
@@ -285,8 +347,13 @@ static void gst_turbine_src_get_property(GObject* object, guint prop_id, GValue*
     case PROP_TRUTH_LOCATION:
       g_value_set_string(value, st.truth_location.empty() ? NULL : st.truth_location.c_str());
       break;
+    case PROP_TRAJECTORY_LOCATION:
+      g_value_set_string(value,
+                         st.trajectory_location.empty() ? NULL : st.trajectory_location.c_str());
+      break;
     default:
-      if (!kProperties.get(st.script, PROP_TABLE, prop_id, value))
+      if (!kProperties.get(st.script, PROP_TABLE, prop_id, value) &&
+          !kSimProperties.get(st.sim_settings, sim_base(), prop_id, value))
         G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
   }
@@ -328,6 +395,67 @@ static gboolean gst_turbine_src_set_caps(GstBaseSrc* src, GstCaps* caps) {
   return TRUE;
 }
 
+/* sim=true: the vehicle at its start pose and its MAVLink port. */
+static gboolean start_simulation(GstTurbineSrc* self) {
+  SrcState& st = *self->state;
+  GST_OBJECT_LOCK(self);
+  const SimSettings sim = st.sim_settings;
+  const SceneScript script = st.script;
+  const std::string trajectory = st.trajectory_location;
+  GST_OBJECT_UNLOCK(self);
+  st.sim.reset();
+  st.link.reset();
+  if (!sim.sim) return TRUE;
+  std::string error;
+  st.link = open_link("udpin://0.0.0.0:" + std::to_string(sim.port), 0, error);
+  if (!st.link) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ_WRITE,
+                      ("Could not listen for MAVLink on UDP port %d.", sim.port),
+                      ("%s", error.c_str()));
+    return FALSE;
+  }
+  const TurbineSpec turbine = script.scene(480, 270, 0, 0.0).turbine;
+  const Pose start = pose_facing_hub(turbine, sim.start_distance_m, sim.start_yaw_deg,
+                                     sim.start_height_m, sim.start_heading_deg, 0.0, 0.0);
+  st.sim = std::make_unique<SimulatedAutopilot>(sim.vehicle, start, script.seed);
+  if (!trajectory.empty()) {
+    st.trajectory = fopen(trajectory.c_str(), "w");
+    if (!st.trajectory) {
+      GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
+                        ("Could not open trajectory file \"%s\" for writing.", trajectory.c_str()),
+                        GST_ERROR_SYSTEM);
+      return FALSE;
+    }
+    const Eigen::Vector3d c = turbine.rotor_centre(), axis = turbine.rotor_axis();
+    // The turbine's place first (what a plot needs), then one row per frame.
+    fprintf(st.trajectory,
+            "# tower_x=%.3f tower_y=%.3f rotor_x=%.3f rotor_y=%.3f axis_x=%.4f axis_y=%.4f\n"
+            "time_s,x,y,z,heading_deg,true_distance_m,true_yaw_deg,hub_in_view,"
+            "blade_clearance_m,cmd_forward,cmd_right,cmd_down,cmd_yaw_rate,setpoints,refused\n",
+            turbine.base.x(), turbine.base.y(), c.x(), c.y(), axis.x(), axis.y());
+  }
+  GST_INFO_OBJECT(self, "simulated vehicle %.1f m from the tower, %+.1f deg, on UDP port %d",
+                  sim.start_distance_m, sim.start_yaw_deg, sim.port);
+  return TRUE;
+}
+
+/* One simulated frame: take the set-points that arrived, move the vehicle to the frame's
+ * time, tell the onboard computer the vehicle's state. */
+static void step_simulation(GstTurbineSrc* self, double time_s) {
+  SrcState& st = *self->state;
+  std::uint8_t buf[2048];
+  for (int i = 0; i < 64; ++i) {
+    const long r = st.link->read(buf, sizeof buf);
+    if (r <= 0) break;
+    st.sim->receive(buf, static_cast<std::size_t>(r), time_s);
+  }
+  st.sim->advance_to(time_s);
+  st.io.clear();
+  st.sim->emit(time_s, st.io);
+  if (st.link->write(st.io.data(), st.io.size()) < 0)
+    GST_WARNING_OBJECT(self, "could not send to the onboard computer");
+}
+
 static gboolean gst_turbine_src_start(GstBaseSrc* src) {
   GstTurbineSrc* self = GST_TURBINE_SRC(src);
   SrcState& st = *self->state;
@@ -345,13 +473,17 @@ static gboolean gst_turbine_src_start(GstBaseSrc* src) {
     }
     fputs(truth_csv_header().c_str(), st.truth);
   }
-  return TRUE;
+  return start_simulation(self);
 }
 
 static gboolean gst_turbine_src_stop(GstBaseSrc* src) {
   SrcState& st = *GST_TURBINE_SRC(src)->state;
   if (st.truth) fclose(st.truth);
   st.truth = nullptr;
+  if (st.trajectory) fclose(st.trajectory);
+  st.trajectory = nullptr;
+  st.sim.reset();
+  st.link.reset();
   return TRUE;
 }
 
@@ -401,10 +533,28 @@ static GstFlowReturn gst_turbine_src_fill(GstPushSrc* psrc, GstBuffer* buf) {
   GST_OBJECT_LOCK(self);
   const SceneScript script = st.script;
   GST_OBJECT_UNLOCK(self);
-  const SceneSpec spec =
+  SceneSpec spec =
       script.scene(GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info), n, pts / 1e9);
+  if (st.sim) {
+    step_simulation(self, pts / 1e9);
+    spec.pose = st.sim->camera_pose();
+  }
   GroundTruth truth;
   st.renderer.render(spec, st.bgr, &truth);
+  if (st.trajectory) {
+    const Pose& p = spec.pose;
+    const Command& c = st.sim->last_command();
+    const bool commanded =
+        st.sim->last_setpoint_s() >= 0.0 && pts / 1e9 - st.sim->last_setpoint_s() < 3.0;
+    fprintf(st.trajectory,
+            "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%llu,%llu\n", pts / 1e9,
+            p.position.x(), p.position.y(), p.position.z(), p.heading_deg, truth.distance_tower_m,
+            truth.yaw_deg, truth.hub_in_view ? 1 : 0, blade_clearance(spec.turbine, p.position),
+            commanded ? c.forward : 0.0, commanded ? c.right : 0.0, commanded ? c.down : 0.0,
+            commanded ? c.yaw_rate : 0.0, static_cast<unsigned long long>(st.sim->setpoints()),
+            static_cast<unsigned long long>(st.sim->refused()));
+    fflush(st.trajectory);
+  }
 
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, const_cast<GstVideoInfo*>(&info), buf, GST_MAP_WRITE)) {
@@ -437,6 +587,7 @@ static GstFlowReturn gst_turbine_src_fill(GstPushSrc* psrc, GstBuffer* buf) {
 static void gst_turbine_src_finalize(GObject* object) {
   GstTurbineSrc* self = GST_TURBINE_SRC(object);
   if (self->state->truth) fclose(self->state->truth);
+  if (self->state->trajectory) fclose(self->state->trajectory);
   delete self->state;
   G_OBJECT_CLASS(parent_class)->finalize(object);
 }
@@ -483,6 +634,15 @@ static void gst_turbine_src_class_init(GstTurbineSrcClass* klass) {
                           DEFAULT_PROP_TRUTH_LOCATION,
                           static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
   kProperties.install(gobject_class, PROP_TABLE, flags);
+  g_object_class_install_property(
+      gobject_class, PROP_TRAJECTORY_LOCATION,
+      g_param_spec_string("trajectory-location", "Trajectory location",
+                          "sim: CSV file of the vehicle's true path, one row per frame",
+                          DEFAULT_PROP_TRAJECTORY_LOCATION,
+                          static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
+  kSimProperties.install(gobject_class, sim_base(),
+                         static_cast<GParamFlags>(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+                                                  GST_PARAM_MUTABLE_READY));
 
   gst_element_class_set_static_metadata(
       element_class, "Wind turbine scene source", "Source/Video",

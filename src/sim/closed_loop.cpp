@@ -10,25 +10,6 @@
 
 namespace turbinenav {
 
-namespace {
-
-double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + ab * t)).norm();
-}
-
-// Closest distance from `p` to the blades (rotor centre to tip, each).
-double blade_clearance(const TurbineSpec& t, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d c = t.rotor_centre();
-  double best = 1e9;
-  for (int k = 0; k < 3; ++k)
-    best = std::min(best, segment_distance(p, c, c + t.blade_direction(k) * t.blade_length));
-  return best;
-}
-
-}  // namespace
 
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                            const LoopStart& start, const LoopParams& params, std::uint64_t seed,

@@ -42,6 +42,9 @@ struct TurbineSpec {
   TurbineModel data_sheet() const;
 };
 
+// Closest distance from `point` to the turbine's blades (rotor centre to tip, each), m.
+double blade_clearance(const TurbineSpec& turbine, const Eigen::Vector3d& point);
+
 enum class Sky { kClear, kCloudy, kOvercast };
 const char* to_string(Sky sky);
 

@@ -1,0 +1,80 @@
+#include "turbinenav/sim/simulated_autopilot.hpp"
+
+#include <cmath>
+
+#include "turbinenav/angles.hpp"
+
+namespace turbinenav {
+
+using namespace mavlink;
+
+SimulatedAutopilot::SimulatedAutopilot(const VehicleParams& params, const Pose& start,
+                                       std::uint64_t seed)
+    : vehicle_(params, start.position, start.heading_deg, seed) {}
+
+void SimulatedAutopilot::receive(const std::uint8_t* data, std::size_t n, double time_s) {
+  frames_.clear();
+  parser_.feed(data, n, frames_);
+  for (const Frame& f : frames_) {
+    if (f.msgid != SetPositionTargetLocalNed::kId) continue;
+    const SetPositionTargetLocalNed sp = unpack_set_position_target(f.payload);
+    if (sp.target_system != 1) continue;
+    // Only what the guidance uses: body-frame velocity and yaw rate.
+    if (sp.coordinate_frame != kFrameBodyOffsetNed || sp.type_mask != kTypeMaskVelocityYawRate ||
+        !std::isfinite(sp.vx) || !std::isfinite(sp.vy) || !std::isfinite(sp.vz) ||
+        !std::isfinite(sp.yaw_rate)) {
+      ++refused_;
+      refusal_pending_ = true;
+      continue;
+    }
+    Command c;
+    c.forward = sp.vx;
+    c.right = sp.vy;
+    c.down = sp.vz;
+    c.yaw_rate = rad2deg(sp.yaw_rate);
+    vehicle_.command(time_s, c);
+    last_ = c;
+    last_setpoint_s_ = time_s;
+    ++setpoints_;
+  }
+}
+
+void SimulatedAutopilot::advance_to(double time_s) {
+  constexpr double kStep = 0.02;
+  while (time_s_ + 1e-9 < time_s) {
+    const double dt = std::min(kStep, time_s - time_s_);
+    time_s_ += dt;
+    vehicle_.step(time_s_, dt);
+  }
+}
+
+void SimulatedAutopilot::emit(double time_s, std::vector<std::uint8_t>& out) {
+  if (time_s >= next_heartbeat_s_) {
+    Heartbeat hb;
+    hb.type = kTypeQuadrotor;
+    hb.autopilot = kAutopilotArdupilot;
+    hb.base_mode = kModeFlagCustomModeEnabled | kModeFlagSafetyArmed;
+    hb.custom_mode = kCopterModeGuided;
+    hb.system_status = kStateActive;
+    encoder_.encode(hb, out);
+    next_heartbeat_s_ = time_s + 1.0;
+  }
+  // The camera's attitude as the vehicle's: the mount is level, so what the gimbal leaves is
+  // what turbinenav must know.
+  const Pose p = vehicle_.camera_pose();
+  Attitude a;
+  a.time_boot_ms = static_cast<std::uint32_t>(time_s * 1000.0);
+  a.roll = static_cast<float>(deg2rad(p.roll_deg));
+  a.pitch = static_cast<float>(deg2rad(p.pitch_deg));
+  a.yaw = static_cast<float>(deg2rad(p.heading_deg));
+  encoder_.encode(a, out);
+  if (refusal_pending_) {
+    StatusText t;
+    t.severity = 4;  // warning
+    t.text = "SIM: only body-frame velocity set-points";
+    encoder_.encode(t, out);
+    refusal_pending_ = false;
+  }
+}
+
+}  // namespace turbinenav
