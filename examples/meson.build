@@ -18,3 +18,6 @@ test('examples', find_program('test_examples.sh'),
     meson.current_build_dir() / 'examples-out'],
   depends : [read_meta, gst_plugin], env : gst_test_env, suite : 'gst', timeout : 300,
   is_parallel : false)
+
+# The main job: the closed-loop flight through the elements.
+flight = executable('turbinenav-flight', 'flight.cpp', dependencies : [gst_dep])

@@ -47,7 +47,12 @@ Command Guidance::step(const GuidanceInput& in) {
   const double keep = 1.0 - p.hysteresis;
   const double box = task_ == Task::kT1 ? p.box_deg * keep : p.box_deg;
   const bool outside = std::abs(bearing) > box || std::abs(below) > box;
-  const double yaw_tol = task_ == Task::kT2 ? p.yaw_tolerance_deg * keep : p.yaw_tolerance_deg;
+  // Alignment is left at tolerance x (1 - h) and entered again only past x (1 + h): a yaw
+  // measurement a degree or two noisy must not bounce the UAV between T2, T3 and ARRIVED.
+  const double yaw_tol = task_ == Task::kT2 ? p.yaw_tolerance_deg * keep
+                         : task_ == Task::kT3 || task_ == Task::kArrived
+                             ? p.yaw_tolerance_deg * (1.0 + p.hysteresis)
+                             : p.yaw_tolerance_deg;
   // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
   const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol;
   const double dist_tol = task_ == Task::kArrived ? p.distance_tolerance_m * (1.0 + p.hysteresis)

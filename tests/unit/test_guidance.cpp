@@ -95,6 +95,21 @@ TEST(Guidance, T3ApproachesToTheDesiredDistanceThenArrives) {
   EXPECT_EQ(g.task(), Task::kArrived);
 }
 
+TEST(Guidance, AlignmentHasABandSoNoisyYawDoesNotChatter) {
+  Guidance g;  // tolerance 5, hysteresis 0.3: left below 3.5, entered again above 6.5
+  g.step(seen(0.0, 0.0, 30.0, 6.0));
+  ASSERT_EQ(g.task(), Task::kT2);
+  g.step(seen(0.0, 0.0, 30.0, 4.0));
+  EXPECT_EQ(g.task(), Task::kT2);
+  g.step(seen(0.0, 0.0, 30.0, 3.0));
+  ASSERT_EQ(g.task(), Task::kArrived);
+  for (const double yaw : {5.5, -6.0, 4.8, 6.2})  // noise around the tolerance
+    g.step(seen(0.0, 0.0, 30.0, yaw));
+  EXPECT_EQ(g.task(), Task::kArrived);
+  g.step(seen(0.0, 0.0, 30.0, 7.0));
+  EXPECT_EQ(g.task(), Task::kT2);
+}
+
 TEST(Guidance, FallsBackToAHigherTaskTheMomentItsConditionBreaks) {
   Guidance g;
   g.step(seen(0.0, 0.0, 50.0, 1.0));
