@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
     const FrameInfo& f = it->second;
     min_clearance = std::min(min_clearance, std::atof(c[8].c_str()));
     char text[512];
-    std::snprintf(row, sizeof row,
+    std::snprintf(text, sizeof text,
                   "%s,%s,%s,%s,%s,%s,%d,%d,%.3f,%s,%.3f,%s,%.3f,%.3f,%.3f,%.3f,%s\n", c[0].c_str(),
                   c[1].c_str(), c[2].c_str(), c[3].c_str(), c[4].c_str(), f.task.c_str(),
                   f.detected, f.fresh, f.distance, c[5].c_str(), f.yaw, c[6].c_str(), f.forward,
