@@ -19,8 +19,10 @@ SINK="jpegenc ! multifilesink location=$out/ground%04d.jpg" \
 ground=$!
 trap 'kill $ground 2>/dev/null || true' EXIT
 sleep 1
+# No flight controller here: the set-points go over UDP to a port nobody listens on.
 CAMERA="turbinesrc is-live=true path=approach num-buffers=40" SIZE=480x270 FPS=10 \
-  TELEMETRY="$out/uav.jsonl" "$examples/uav-camera.sh" 127.0.0.1 "$port" >"$out/uav.log" 2>&1
+  AUTOPILOT="udp://127.0.0.1:$((port + 1))" TELEMETRY="$out/uav.jsonl" \
+  "$examples/uav-camera.sh" 127.0.0.1 "$port" >"$out/uav.log" 2>&1
 sleep 1
 kill $ground 2>/dev/null || true
 wait $ground 2>/dev/null || true

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # On the UAV's single-board computer: camera -> turbinenav (with the overlay) -> tee:
-#   1. the guidance to the autopilot (mavlinksink on the serial port; fakesink until it is installed),
+#   1. the guidance to the autopilot (mavlinksink on the serial port, or udp://HOST:PORT),
 #   2. the overlaid video, VP8 over RTP/UDP, to the ground station.
 #
 #   examples/pipelines/uav-camera.sh GROUND_HOST [PORT]
@@ -9,7 +9,8 @@
 #   CAMERA      source part of the pipeline [v4l2src device=/dev/video0]
 #   SIZE        capture size [960x540]     FPS   frame rate [30]
 #   HFOV        camera's horizontal field of view, deg [62]
-#   AUTOPILOT   serial device of the autopilot [/dev/ttyAMA0]   BAUD [921600]
+#   AUTOPILOT   serial device of the autopilot, or udp://HOST:PORT [/dev/ttyAMA0]   BAUD [921600]
+#   SIGNING_KEY MAVLink 2 signing passphrase or 64 hex digits [unsigned]
 #   TELEMETRY   JSON Lines file of every frame [turbinenav-$(date +%s).jsonl]
 #   BITRATE     video bitrate to the ground, bit/s [1500000]
 set -euo pipefail
@@ -20,13 +21,8 @@ size=${SIZE:-960x540}
 fps=${FPS:-30}
 telemetry=${TELEMETRY:-turbinenav-$(date +%s).jsonl}
 
-# Without mavlinksink (not built yet, or a bench test) the guidance goes nowhere.
-if gst-inspect-1.0 mavlinksink >/dev/null 2>&1; then
-  autopilot="mavlinksink device=${AUTOPILOT:-/dev/ttyAMA0} baud=${BAUD:-921600}"
-else
-  echo "mavlinksink not found: guidance is computed but not sent" >&2
-  autopilot="fakesink"
-fi
+autopilot="mavlinksink device=${AUTOPILOT:-/dev/ttyAMA0} baud=${BAUD:-921600}"
+[ -n "${SIGNING_KEY:-}" ] && autopilot="$autopilot signing-key=$SIGNING_KEY"
 
 # The vision branch must never wait for the network: leaky queues drop old frames instead.
 exec gst-launch-1.0 -e \

@@ -14,25 +14,66 @@ struct Peak {
   double y, x;
 };
 
-// Sub-pixel column of the strongest horizontal gradient within `search` of x0.
-bool gradient_peak(const cv::Mat& img, int row, double x0, double search, double min_gradient,
-                   double& x) {
-  const int lo = std::max(1, static_cast<int>(std::floor(x0 - search)));
-  const int hi = std::min(img.cols - 2, static_cast<int>(std::ceil(x0 + search)));
-  if (hi - lo < 2) return false;
+// Sub-pixel column of the tower's outline on one row near x0 (the Hough edge).
+// On a tower lit from one side the shaded limb is darker than both the lit
+// side and the background: its strongest gradient is the shading ramp on the
+// tower, inside the real outline. So the search reaches `outward_px` out, and
+// takes the outermost gradient peak (at least `outer_frac` of the strongest)
+// whose strip up to the Hough edge is still tower: its grey level differs from
+// the background beyond the peak by `min_step`. Otherwise, the strongest peak
+// within `inward_px` of x0.
+// `near`: the strongest peak within `inward_px` of x0 (NaN if none); `outline`: the outline
+// beyond a strip of tower (NaN if none).
+void outline_peak(const cv::Mat& img, int row, double x0, int outward, double inward_px,
+                  double outward_px, double min_gradient, double outer_frac, double min_step,
+                  double& near, double& outline) {
+  near = outline = NAN;
+  const double left_reach = outward < 0 ? outward_px : inward_px;
+  const double right_reach = outward > 0 ? outward_px : inward_px;
+  const int lo = std::max(1, static_cast<int>(std::floor(x0 - left_reach)));
+  const int hi = std::min(img.cols - 2, static_cast<int>(std::ceil(x0 + right_reach)));
+  if (hi - lo < 2) return;
   const uchar* p = img.ptr<uchar>(row);
   auto g = [&](int c) { return std::abs(0.5 * (static_cast<int>(p[c + 1]) - p[c - 1])); };
+  auto refine = [&](int c) {
+    const double a = g(c - 1), b = g(c), d = g(c + 1);
+    const double den = a - 2.0 * b + d;
+    return c + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - d) / den, -0.5, 0.5) : 0.0);
+  };
+  auto mean = [&](int from, int to) {  // inclusive, clipped to the row
+    from = std::max(from, 0), to = std::min(to, img.cols - 1);
+    if (to < from) return static_cast<double>(NAN);
+    double sum = 0.0;
+    for (int c = from; c <= to; ++c)
+      sum += p[c];
+    return sum / (to - from + 1);
+  };
+  double strongest = 0.0;
   int best = -1;
-  double best_g = min_gradient;
+  const int near_lo = std::max(lo, static_cast<int>(std::floor(x0 - inward_px)));
+  const int near_hi = std::min(hi, static_cast<int>(std::ceil(x0 + inward_px)));
   for (int c = lo; c <= hi; ++c) {
     const double v = g(c);
-    if (v > best_g) best_g = v, best = c;
+    strongest = std::max(strongest, v);
+    if (c > near_lo && c < near_hi && v > min_gradient && (best < 0 || v > g(best))) best = c;
   }
-  if (best < 0 || best == lo || best == hi) return false;
-  const double a = g(best - 1), b = g(best), c = g(best + 1);
-  const double den = a - 2.0 * b + c;
-  x = best + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - c) / den, -0.5, 0.5) : 0.0);
-  return true;
+  if (outward != 0 && strongest > min_gradient) {
+    const double needed = std::max(min_gradient, outer_frac * strongest);
+    const int edge = static_cast<int>(std::lround(x0));
+    for (int i = 1; i < hi - lo; ++i) {
+      const int c = outward < 0 ? lo + i : hi - i;  // from the outside in
+      if ((outward < 0 && c >= edge - 1) || (outward > 0 && c <= edge + 1)) break;
+      const double v = g(c);
+      if (v < needed || v < g(c - 1) || v < g(c + 1)) continue;
+      const double strip = outward < 0 ? mean(c + 2, edge - 1) : mean(edge + 1, c - 2);
+      const double outside = outward < 0 ? mean(c - 4, c - 2) : mean(c + 2, c + 4);
+      if (std::isfinite(strip) && std::isfinite(outside) && std::abs(strip - outside) >= min_step) {
+        outline = refine(c);
+        break;
+      }
+    }
+  }
+  if (best >= 0) near = refine(best);
 }
 
 // Least squares x = a + b y, refitted without points beyond 3 robust sigmas.
@@ -79,25 +120,58 @@ bool robust_line(std::array<Peak, kMaxRows>& peaks, int n, int min_points, EdgeL
   return line.points >= min_points;
 }
 
-bool fit_edge(const cv::Mat& img, const Segment& hough, double y_from, double y_to,
-              const TowerEdgeParams& p, EdgeLine& line) {
-  std::array<Peak, kMaxRows> peaks;
+bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, double width_px, double y_from,
+              double y_to, const TowerEdgeParams& p, EdgeLine& line) {
+  const double outward_px =
+      std::isfinite(width_px) ? std::max(p.search_px, p.outward_widths * width_px) : p.search_px;
+  std::array<Peak, kMaxRows> near, outline;
   const int rows = std::clamp(p.max_rows, 2, kMaxRows);
-  int n = 0;
+  int n_near = 0, n_outline = 0;
   for (int k = 0; k < rows; ++k) {
     const double y = y_from + (y_to - y_from) * (k + 0.5) / rows;
     const int row = static_cast<int>(std::lround(y));
-    double x;
-    if (gradient_peak(img, row, x_at_y(hough, static_cast<float>(row)), p.search_px, p.min_gradient,
-                      x))
-      peaks[n++] = {static_cast<double>(row), x};
+    double near_x, outline_x;
+    outline_peak(img, row, x_at_y(hough, static_cast<float>(row)), outward, p.search_px, outward_px,
+                 p.min_gradient, p.outer_peak_frac, p.strip_min_step, near_x, outline_x);
+    if (std::isfinite(outline_x)) outline[n_outline++] = {static_cast<double>(row), outline_x};
+    if (std::isfinite(near_x)) near[n_near++] = {static_cast<double>(row), near_x};
   }
   line = EdgeLine{};
-  if (!robust_line(peaks, n, p.min_points, line)) {
-    line = EdgeLine{};
-    return false;
+  const bool have_near = robust_line(near, n_near, p.min_points, line);
+  // Where a shaded limb shows its outline on enough rows (against the sky, say) clearly
+  // outside the edge found, that edge is the shading ramp: the straight outline through those
+  // rows, extrapolated, is the tower's.
+  if (n_outline >= std::max(p.min_points, rows / 4)) {
+    std::array<double, kMaxRows> beyond;
+    for (int i = 0; i < n_outline; ++i)
+      beyond[i] = have_near ? outward * (outline[i].x - line.x_at(outline[i].y)) : 1e9;
+    std::nth_element(beyond.begin(), beyond.begin() + n_outline / 2, beyond.begin() + n_outline);
+    EdgeLine outer;
+    if (beyond[n_outline / 2] > p.ramp_offset_px &&
+        robust_line(outline, n_outline, p.min_points, outer)) {
+      line = outer;
+      return true;
+    }
   }
-  return true;
+  if (!have_near) line = EdgeLine{};
+  return have_near;
+}
+
+// Median grey level a few pixels inside the tower from a Hough edge (`inward` -1 or +1).
+double inside_level(const cv::Mat& img, const Segment& hough, int inward, double y_from,
+                    double y_to) {
+  std::array<double, 32> v;
+  int n = 0;
+  for (int k = 0; k < 32; ++k) {
+    const int row = static_cast<int>(std::lround(y_from + (y_to - y_from) * (k + 0.5) / 32));
+    const int x =
+        static_cast<int>(std::lround(x_at_y(hough, static_cast<float>(row)))) + 3 * inward;
+    if (row < 0 || row >= img.rows || x < 0 || x >= img.cols) continue;
+    v[n++] = img.at<uchar>(row, x);
+  }
+  if (n == 0) return NAN;
+  std::nth_element(v.begin(), v.begin() + n / 2, v.begin() + n);
+  return v[n / 2];
 }
 
 }  // namespace
@@ -110,8 +184,21 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   if (y_to - y_from < params.min_points) return false;
   edges.y_from = y_from;
   edges.y_to = y_to;
-  fit_edge(smoothed, tower.left, y_from, y_to, params, edges.left);
-  if (tower.two_edges) fit_edge(smoothed, tower.right, y_from, y_to, params, edges.right);
+  // A single edge has no known outside: it is refined where it is. Of two, only the shaded
+  // one (the darker just inside) can have its outline beyond a shading ramp: a lit edge is
+  // the outline itself.
+  const double width = tower.two_edges ? tower.width_at(static_cast<float>(y_to)) : NAN;
+  int shaded = 0;
+  if (tower.two_edges) {
+    const double left = inside_level(smoothed, tower.left, +1, y_from, y_to);
+    const double right = inside_level(smoothed, tower.right, -1, y_from, y_to);
+    if (left + params.strip_min_step <= right) shaded = -1;
+    if (right + params.strip_min_step <= left) shaded = +1;
+  }
+  fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, width, y_from, y_to, params, edges.left);
+  if (tower.two_edges)
+    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, width, y_from, y_to, params,
+             edges.right);
   return edges.ok();
 }
 

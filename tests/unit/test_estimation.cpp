@@ -150,3 +150,32 @@ TEST(Estimation, RotorPhaseIsMeasuredFromTheTowersUp) {
   // the pitch axis as the chord widens from the root.
   EXPECT_NEAR(m.estimate.rotor_phase_deg, 20.0, 5.0);
 }
+
+// Lit from one side, the shaded limb is darker than the tower's middle and, low down, as dark
+// as the ground: the strongest gradient there is the shading ramp, several pixels inside the
+// outline. The outline where it shows (against the sky) must win, or the range reads long.
+TEST(Estimation, ShadedLimbOutlineBeatsTheShadingRamp) {
+  std::vector<double> errors;
+  for (const double yaw : {-10.0, 2.0, 8.0}) {
+    for (const double distance : {30.0, 35.0, 45.0}) {
+      SceneSpec s;
+      s.world.sky = Sky::kCloudy;
+      s.world.terrain = Terrain::kHills;
+      s.world.sun_azimuth_deg = 135.0;  // from the camera's right: the tower's left side shaded
+      s.world.sun_elevation_deg = 35.0;
+      s.turbine.rotor_phase_deg = 17.0;
+      s.pose = pose_facing_hub(s.turbine, distance, yaw);
+      const Measured m = measure(s);
+      ASSERT_TRUE(m.found) << distance << " " << yaw;
+      if (!m.estimate.range.ok()) continue;  // one tower edge hidden: no range (counted below)
+      errors.push_back(std::abs(m.estimate.range.distance_m / m.frame.truth.distance_tower_m - 1));
+      std::printf("%.0f m %+.0f deg: range error %.1f %%\n", distance, yaw, 100 * errors.back());
+    }
+  }
+  // Before the outline search 5 of these 8 read 20-150 % long. One still does (35 m, +2 deg:
+  // the tower's Hough edge itself is a shading line half the tower inside).
+  ASSERT_GE(errors.size(), 7u);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.03);
+  EXPECT_GE(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.05; }), 6);
+}
