@@ -19,8 +19,8 @@ public_inc = include_directories('include')
 subdir('src')
 subdir('gst')
 
+subdir('examples')
+
 if get_option('tests')
   subdir('tests')
 endif
-
-subdir('examples')

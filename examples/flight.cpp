@@ -223,13 +223,16 @@ int main(int argc, char** argv) {
   }
   const FrameInfo& final_frame = frames.rbegin()->second;
   const double distance = std::atof(last[5].c_str()), yaw = std::atof(last[6].c_str());
+  // Judged by the truth, as issue 3 asks: ARRIVED, within 1.5 m of the desired distance and
+  // within the yaw tolerance (5 deg) + 2 deg of the rotor axis.
   const bool arrived = final_frame.task == "ARRIVED";
+  const bool on_target = arrived && std::abs(distance - o.desired) <= 1.5 && std::abs(yaw) <= 7.0;
   std::printf(
       "flight: %s after %.1f s: %.1f m from the tower (wanted %.0f), %+.1f deg off the "
       "rotor axis, task %s; closest to a blade %.1f m\n",
-      arrived ? "ARRIVED" : "not arrived", last_t, distance, o.desired, yaw,
-      final_frame.task.c_str(), min_clearance);
+      on_target ? "ON TARGET" : arrived ? "ARRIVED off target" : "not arrived", last_t, distance,
+      o.desired, yaw, final_frame.task.c_str(), min_clearance);
   std::printf("flight: video %s/flight.webm, telemetry %s/telemetry.jsonl, log %s/log.csv\n",
               o.out.c_str(), o.out.c_str(), o.out.c_str());
-  return arrived ? 0 : 3;
+  return on_target ? 0 : 3;
 }

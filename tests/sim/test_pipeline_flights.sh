@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The loop closed in one pipeline (turbinesrc sim=true ! turbinenav ! mavlinksink over UDP),
+# from several seeded starts flown side by side: each must end ARRIVED within 1.5 m of the
+# desired distance and 7 deg of the rotor axis (turbinenav-flight's exit status), never
+# closer than 10 m to a blade, with its video, telemetry and trajectory written.
+set -euo pipefail
+flight=$1 out=$2
+rm -rf "$out" && mkdir -p "$out"
+starts=(
+  # distance yaw heading seed
+  "60 30 0 3"
+  "70 -40 20 5"
+  "50 45 -25 8"
+)
+pids=()
+for i in "${!starts[@]}"; do
+  read -r d y h s <<<"${starts[$i]}"
+  "$flight" --distance "$d" --yaw "$y" --heading "$h" --seed "$s" --max-time 240 \
+    --port $((15600 + i + 10 * (RANDOM % 100))) --out "$out/run$i" >"$out/run$i.log" 2>&1 &
+  pids+=($!)
+done
+failed=0
+for i in "${!pids[@]}"; do
+  status=0
+  wait "${pids[$i]}" || status=$?
+  grep '^flight:' "$out/run$i.log" | head -2
+  [ "$status" -eq 0 ] || { echo "run $i (${starts[$i]}): exit status $status"; failed=1; }
+  for f in flight.webm telemetry.jsonl trajectory.csv log.csv; do
+    [ -s "$out/run$i/$f" ] || { echo "run $i: no $f"; failed=1; }
+  done
+  clearance=$(awk -F, 'NR > 2 && (min == "" || $9 < min) { min = $9 } END { print min }' "$out/run$i/trajectory.csv")
+  awk -v c="$clearance" 'BEGIN { exit !(c > 10) }' || { echo "run $i: came within $clearance m of a blade"; failed=1; }
+done
+exit $failed
