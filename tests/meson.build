@@ -62,6 +62,7 @@ endforeach
 # The elements, in GstHarness and in real pipelines (the plugin from the build tree).
 gstcheck_dep = dependency('gstreamer-check-1.0')
 gst_test_support = static_library('gst-test-support', 'support/gst_frames.cpp',
+  include_directories : include_directories('../gst/common'),
   dependencies : [core_dep, gst_dep, gstvideo_dep, gtest_dep])
 gst_support_dep = declare_dependency(link_whole : gst_test_support,
   dependencies : [support_dep, meta_dep, gstcheck_dep, gstvideo_dep,

@@ -50,6 +50,7 @@
 #include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/nav/telemetry.hpp"
 #include "turbinenav/video/grey_view.hpp"
+#include "video_format.hpp"
 
 GST_DEBUG_CATEGORY_STATIC(gst_turbine_nav_debug);
 #define GST_CAT_DEFAULT gst_turbine_nav_debug
@@ -95,40 +96,6 @@ struct NavState {
   bool posted_detected = false, posted_tracking = false;
   bool warned_stale_attitude = false;
 };
-
-bool pixel_format(GstVideoFormat f, PixelFormat& out) {
-  switch (f) {
-    case GST_VIDEO_FORMAT_GRAY8:
-      out = PixelFormat::kGray8;
-      return true;
-    case GST_VIDEO_FORMAT_I420:
-      out = PixelFormat::kI420;
-      return true;
-    case GST_VIDEO_FORMAT_NV12:
-      out = PixelFormat::kNV12;
-      return true;
-    case GST_VIDEO_FORMAT_BGR:
-      out = PixelFormat::kBGR;
-      return true;
-    case GST_VIDEO_FORMAT_RGB:
-      out = PixelFormat::kRGB;
-      return true;
-    case GST_VIDEO_FORMAT_BGRx:
-      out = PixelFormat::kBGRx;
-      return true;
-    case GST_VIDEO_FORMAT_RGBx:
-      out = PixelFormat::kRGBx;
-      return true;
-    case GST_VIDEO_FORMAT_BGRA:
-      out = PixelFormat::kBGRA;
-      return true;
-    case GST_VIDEO_FORMAT_RGBA:
-      out = PixelFormat::kRGBA;
-      return true;
-    default:
-      return false;
-  }
-}
 
 GstTurbineNavTask meta_task(Task t) {
   switch (t) {
@@ -409,7 +376,7 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   if (!ensure_telemetry(self)) return GST_FLOW_ERROR;
 
   PixelFormat format;
-  if (!pixel_format(GST_VIDEO_FRAME_FORMAT(frame), format)) {
+  if (!to_pixel_format(GST_VIDEO_FRAME_FORMAT(frame), format)) {
     GST_ELEMENT_ERROR(
         self, STREAM, FORMAT,
         ("Unsupported video format %s.", gst_video_format_to_string(GST_VIDEO_FRAME_FORMAT(frame))),
@@ -481,7 +448,7 @@ static gboolean gst_turbine_nav_set_info(GstVideoFilter* filter, GstCaps* incaps
   (void)out_info;
   GstTurbineNav* self = GST_TURBINE_NAV(filter);
   PixelFormat format;
-  if (!pixel_format(GST_VIDEO_INFO_FORMAT(in_info), format)) {
+  if (!to_pixel_format(GST_VIDEO_INFO_FORMAT(in_info), format)) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT,
                       ("turbinenav does not support format %s.", GST_VIDEO_INFO_NAME(in_info)),
                       (NULL));

@@ -37,6 +37,7 @@
 #include "turbinenav/scene/truth_csv.hpp"
 #include "turbinenav/sim/simulated_autopilot.hpp"
 #include "turbinenav/video/write_frame.hpp"
+#include "video_format.hpp"
 
 GST_DEBUG_CATEGORY_STATIC(gst_turbine_src_debug);
 #define GST_CAT_DEFAULT gst_turbine_src_debug
@@ -160,40 +161,6 @@ struct SrcState {
   FILE* trajectory = nullptr;
   std::vector<std::uint8_t> io;
 };
-
-bool pixel_format(GstVideoFormat f, PixelFormat& out) {
-  switch (f) {
-    case GST_VIDEO_FORMAT_GRAY8:
-      out = PixelFormat::kGray8;
-      return true;
-    case GST_VIDEO_FORMAT_I420:
-      out = PixelFormat::kI420;
-      return true;
-    case GST_VIDEO_FORMAT_NV12:
-      out = PixelFormat::kNV12;
-      return true;
-    case GST_VIDEO_FORMAT_BGR:
-      out = PixelFormat::kBGR;
-      return true;
-    case GST_VIDEO_FORMAT_RGB:
-      out = PixelFormat::kRGB;
-      return true;
-    case GST_VIDEO_FORMAT_BGRx:
-      out = PixelFormat::kBGRx;
-      return true;
-    case GST_VIDEO_FORMAT_RGBx:
-      out = PixelFormat::kRGBx;
-      return true;
-    case GST_VIDEO_FORMAT_BGRA:
-      out = PixelFormat::kBGRA;
-      return true;
-    case GST_VIDEO_FORMAT_RGBA:
-      out = PixelFormat::kRGBA;
-      return true;
-    default:
-      return false;
-  }
-}
 
 }  // namespace
 
@@ -379,7 +346,7 @@ static gboolean gst_turbine_src_set_caps(GstBaseSrc* src, GstCaps* caps) {
   SrcState& st = *self->state;
   GstVideoInfo info;
   if (!gst_video_info_from_caps(&info, caps) ||
-      !pixel_format(GST_VIDEO_INFO_FORMAT(&info), st.format)) {
+      !to_pixel_format(GST_VIDEO_INFO_FORMAT(&info), st.format)) {
     GST_ELEMENT_ERROR(self, CORE, NEGOTIATION, ("turbinesrc cannot produce %" GST_PTR_FORMAT, caps),
                       (NULL));
     return FALSE;

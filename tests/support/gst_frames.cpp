@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "turbinenav/video/write_frame.hpp"
+#include "video_format.hpp"
 
 namespace turbinenav::test {
 
@@ -17,28 +18,9 @@ const GstVideoFormat kFormats[9] = {
 namespace {
 
 PixelFormat core_format(GstVideoFormat f) {
-  switch (f) {
-    case GST_VIDEO_FORMAT_GRAY8:
-      return PixelFormat::kGray8;
-    case GST_VIDEO_FORMAT_I420:
-      return PixelFormat::kI420;
-    case GST_VIDEO_FORMAT_NV12:
-      return PixelFormat::kNV12;
-    case GST_VIDEO_FORMAT_BGR:
-      return PixelFormat::kBGR;
-    case GST_VIDEO_FORMAT_RGB:
-      return PixelFormat::kRGB;
-    case GST_VIDEO_FORMAT_BGRx:
-      return PixelFormat::kBGRx;
-    case GST_VIDEO_FORMAT_RGBx:
-      return PixelFormat::kRGBx;
-    case GST_VIDEO_FORMAT_BGRA:
-      return PixelFormat::kBGRA;
-    case GST_VIDEO_FORMAT_RGBA:
-      return PixelFormat::kRGBA;
-    default:
-      throw std::invalid_argument("unsupported format");
-  }
+  PixelFormat out;
+  if (!to_pixel_format(f, out)) throw std::invalid_argument("unsupported format");
+  return out;
 }
 
 }  // namespace
