@@ -230,8 +230,10 @@ int main(int argc, char** argv) {
   std::printf(
       "flight: %s after %.1f s: %.1f m from the tower (wanted %.0f), %+.1f deg off the "
       "rotor axis, task %s; closest to a blade %.1f m\n",
-      on_target ? "ON TARGET" : arrived ? "ARRIVED off target" : "not arrived", last_t, distance,
-      o.desired, yaw, final_frame.task.c_str(), min_clearance);
+      on_target ? "ON TARGET"
+      : arrived ? "ARRIVED off target"
+                : "not arrived",
+      last_t, distance, o.desired, yaw, final_frame.task.c_str(), min_clearance);
   std::printf("flight: video %s/flight.webm, telemetry %s/telemetry.jsonl, log %s/log.csv\n",
               o.out.c_str(), o.out.c_str(), o.out.c_str());
   return on_target ? 0 : 3;

@@ -93,8 +93,8 @@ test('node-mavlink', executable('test-node-mavlink', 'mavlink/test_node_mavlink.
     dependencies : [support_dep]),
   env : node_env, suite : 'mavlink', timeout : 120)
 
-# The closed loop through the elements, in real time (about 1.5 min for three flights at once).
+# The closed loop through the elements, in real time (three flights one after the other, 3-6 min).
 test('pipeline-flights', find_program('sim/test_pipeline_flights.sh'),
   args : [flight.full_path(), meson.current_build_dir() / 'pipeline-flights'],
-  depends : [flight, gst_plugin], env : gst_test_env, suite : 'sim', timeout : 600,
+  depends : [flight, gst_plugin], env : gst_test_env, suite : 'sim', timeout : 900,
   is_parallel : false, verbose : true)

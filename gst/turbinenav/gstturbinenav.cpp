@@ -42,6 +42,7 @@
 #include <gst/video/gstvideometa.h>
 #include <gst/video/video.h>
 
+#include "enum_type.hpp"
 #include "settings.hpp"
 #include "turbinenav/draw/canvas.hpp"
 #include "turbinenav/draw/overlay.hpp"
@@ -141,11 +142,7 @@ static GType gst_turbine_nav_updates_get_type(void) {
       {GST_TURBINE_NAV_UPDATES_EVERY_FRAME, "Post a message for every frame", "every-frame"},
       {0, NULL, NULL},
   };
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstTurbineNavUpdates", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  return register_enum_once(&type, "GstTurbineNavUpdates", values);
 }
 
 static void gst_turbine_nav_set_property(GObject* object, guint prop_id, const GValue* value,

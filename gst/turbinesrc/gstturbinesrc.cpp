@@ -28,6 +28,7 @@
 
 #include <gst/video/video.h>
 
+#include "enum_type.hpp"
 #include "property_table.hpp"
 #include "scene_script.hpp"
 #include "turbinenav/gstturbinenavtruthmeta.h"
@@ -206,11 +207,7 @@ static GType gst_turbine_src_path_get_type(void) {
       {GST_TURBINE_SRC_PATH_RANDOM, "A new random turbine, world and view every frame", "random"},
       {0, NULL, NULL},
   };
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstTurbineSrcPath", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  return register_enum_once(&type, "GstTurbineSrcPath", values);
 }
 
 static GType gst_turbine_src_sky_get_type(void) {
@@ -221,11 +218,7 @@ static GType gst_turbine_src_sky_get_type(void) {
       {GST_TURBINE_SRC_SKY_OVERCAST, "Overcast, low contrast", "overcast"},
       {0, NULL, NULL},
   };
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstTurbineSrcSky", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  return register_enum_once(&type, "GstTurbineSrcSky", values);
 }
 
 static GType gst_turbine_src_terrain_get_type(void) {
@@ -236,11 +229,7 @@ static GType gst_turbine_src_terrain_get_type(void) {
       {GST_TURBINE_SRC_TERRAIN_SEA, "Open sea (offshore)", "sea"},
       {0, NULL, NULL},
   };
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstTurbineSrcTerrain", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  return register_enum_once(&type, "GstTurbineSrcTerrain", values);
 }
 
 static guint sim_base() {

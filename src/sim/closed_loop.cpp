@@ -10,7 +10,6 @@
 
 namespace turbinenav {
 
-
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                            const LoopStart& start, const LoopParams& params, std::uint64_t seed,
                            std::vector<LoopSample>* log) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The loop closed in one pipeline (turbinesrc sim=true ! turbinenav ! mavlinksink over UDP),
-# from several seeded starts flown side by side: each must end ARRIVED within 1.5 m of the
+# from several seeded starts flown one after the other (real time: side by side on two cores
+# the frames come late and the flights stop being comparable): each must end ARRIVED within 1.5 m of the
 # desired distance and 7 deg of the rotor axis (turbinenav-flight's exit status), never
 # closer than 10 m to a blade, with its video, telemetry and trajectory written.
 set -euo pipefail
@@ -12,17 +13,13 @@ starts=(
   "70 -40 20 5"
   "50 45 -25 8"
 )
-pids=()
+failed=0
 for i in "${!starts[@]}"; do
   read -r d y h s <<<"${starts[$i]}"
-  "$flight" --distance "$d" --yaw "$y" --heading "$h" --seed "$s" --max-time 240 \
-    --port $((15600 + i + 10 * (RANDOM % 100))) --out "$out/run$i" >"$out/run$i.log" 2>&1 &
-  pids+=($!)
-done
-failed=0
-for i in "${!pids[@]}"; do
   status=0
-  wait "${pids[$i]}" || status=$?
+  "$flight" --distance "$d" --yaw "$y" --heading "$h" --seed "$s" --max-time 240 \
+    --port $((15600 + i + 10 * (RANDOM % 100))) --out "$out/run$i" >"$out/run$i.log" 2>&1 ||
+    status=$?
   grep '^flight:' "$out/run$i.log" | head -2
   [ "$status" -eq 0 ] || { echo "run $i (${starts[$i]}): exit status $status"; failed=1; }
   for f in flight.webm telemetry.jsonl trajectory.csv log.csv; do
