@@ -43,15 +43,6 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
         d.axes.size() >= 2 ? params.hub_sigma_axes_px : params.hub_sigma_lines_widths * d.scale_px;
     e.yaw = relative_yaw(d.hub, hub_sigma, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);
-    // Without sub-pixel edges the Hough pair still gives the side of the axis; a single edge
-    // does when the hub is farther from it than a tower is wide.
-    if (!e.tower_edges.ok() && tower->two_edges) {
-      e.yaw.direction = gap_direction(d.hub.x - tower->axis_x_at(d.hub.y), hub_sigma + 1.0);
-    } else if (!tower->two_edges && std::isfinite(d.scale_px)) {
-      const double gap = d.hub.x - x_at_y(tower->left, d.hub.y);
-      if (std::abs(gap) > params.single_edge_side_widths * d.scale_px)
-        e.yaw.direction = gap > 0 ? 1 : -1;
-    }
     blade_orientation(d, roll_deg, e);
   }
   return e;

@@ -1,14 +1,6 @@
 #include "turbinenav/estimation/yaw.hpp"
 
-#include <algorithm>
-
 namespace turbinenav {
-
-int gap_direction(double delta_px, double sigma_px) {
-  const double needed = std::max(2.0, 3.0 * (std::isfinite(sigma_px) ? sigma_px : 1.0));
-  if (!std::isfinite(delta_px) || std::abs(delta_px) < needed) return 0;
-  return delta_px > 0.0 ? 1 : -1;
-}
 
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,
@@ -19,14 +11,11 @@ YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges&
     y.reason = "no-tower-axis";
     return y;
   }
-  y.delta_px = hub.x - edges.axis_at(hub.y);
-  const double sigma_delta =
-      std::hypot(hub_sigma_px, std::hypot(edges.left.sigma_px(), edges.right.sigma_px()) / 2);
-  y.direction = gap_direction(y.delta_px, sigma_delta);
   if (!(distance_m > turbine.hub_offset)) {
     y.reason = "no-distance";
     return y;
   }
+  y.delta_px = hub.x - edges.axis_at(hub.y);
   const double phi = std::atan((edges.axis_at(hub.y) - camera.cx) / camera.fx);
   const double c2 = std::cos(phi) * std::cos(phi);
   // Gap in pixels per unit sin(psi), at unit range.
@@ -43,6 +32,8 @@ YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges&
   }
   y.yaw_deg = rad2deg(psi);
   // First-order propagation of the gap's and the range's uncertainty.
+  const double sigma_delta =
+      std::hypot(hub_sigma_px, std::hypot(edges.left.sigma_px(), edges.right.sigma_px()) / 2);
   const double range = distance_m - turbine.hub_offset * std::cos(psi);
   const double d_delta = range / (gap_scale * std::cos(psi));
   const double d_range = std::tan(psi) / range;

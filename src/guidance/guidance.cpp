@@ -68,10 +68,6 @@ Command Guidance::step(const GuidanceInput& in) {
     task_ = Task::kT2;
     if (std::isfinite(in.yaw_deg))
       cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
-    // Far off the axis (or with the range unknown) the gap has a side but no size: go that way,
-    // gently, until the yaw can be measured.
-    else if (in.yaw_direction != 0)
-      cmd.right = clamp_abs(in.yaw_direction * p.unknown_yaw_lateral, p.max_lateral);
   } else if (off_distance) {
     task_ = Task::kT3;
     if (std::isfinite(distance_error))

@@ -29,7 +29,6 @@ void Navigator::reset() {
   guidance_.reset();
   estimate_ = FrameEstimate{};
   frame_ = NavFrame{};
-  direction_vote_ = 0.0;
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -69,10 +68,6 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   f.yaw_sigma_deg = yaw_.sigma();
   f.distance_measured_m = estimate_.range.distance_m;
   f.yaw_measured_deg = estimate_.yaw.yaw_deg;
-  // A side seen on most of the last few fresh frames; frames without vision let it fade.
-  direction_vote_ = 0.8 * direction_vote_ + (fresh ? 0.2 * estimate_.yaw.direction : 0.0);
-  if (!std::isfinite(f.yaw_deg) && std::abs(direction_vote_) > 0.5)
-    f.yaw_direction = direction_vote_ > 0.0 ? 1 : -1;
   f.blade_count = estimate_.blade_count;
   std::copy(std::begin(estimate_.blades_deg), std::end(estimate_.blades_deg), f.blades_deg);
   f.rotor_phase_deg = estimate_.rotor_phase_deg;
@@ -84,7 +79,6 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.hub_y = f.hub.y();
   in.distance_m = f.distance_m;
   in.yaw_deg = f.yaw_deg;
-  in.yaw_direction = f.yaw_direction;
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;

@@ -139,11 +139,6 @@ TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {
   EXPECT_STREQ(none.reason, "no-hub");
   const YawEstimate no_range = relative_yaw({215.f, 100.f}, 1.0, edges, NAN, NAN, k, model);
   EXPECT_STREQ(no_range.reason, "no-distance");
-  // Unknown in size, the yaw still has a side: the gap's.
-  EXPECT_EQ(y.direction, +1);
-  EXPECT_EQ(no_range.direction, +1);  // 5 px right of the axis
-  EXPECT_EQ(relative_yaw({190.f, 100.f}, 1.0, edges, NAN, NAN, k, model).direction, -1);
-  EXPECT_EQ(relative_yaw({211.f, 100.f}, 1.0, edges, NAN, NAN, k, model).direction, 0);
 }
 
 TEST(Estimation, RotorPhaseIsMeasuredFromTheTowersUp) {

@@ -77,18 +77,6 @@ TEST(Guidance, T2MovesSidewaysTowardTheAxis) {
   EXPECT_FALSE(unknown.translates());
 }
 
-TEST(Guidance, UnmeasurableYawWithAKnownSideMovesGentlyThatWay) {
-  Guidance g;
-  GuidanceInput in = seen(0.0, 0.0, 50.0, NAN);
-  in.yaw_direction = -1;
-  const Command c = g.step(in);
-  EXPECT_EQ(g.task(), Task::kT2);
-  EXPECT_LT(c.right, 0.0);
-  EXPECT_LE(std::abs(c.right), g.params().unknown_yaw_lateral);
-  in.fresh = false;  // coasting: no translation, whatever the side
-  EXPECT_FALSE(g.step(in).translates());
-}
-
 TEST(Guidance, T3ApproachesToTheDesiredDistanceThenArrives) {
   GuidanceParams p;
   p.desired_distance_m = 30.0;

@@ -26,9 +26,8 @@ struct FrameEstimate {
 
 struct EstimatorParams {
   TowerEdgeParams tower_edges;
-  double hub_sigma_axes_px = 0.7;        // hub uncertainty when blade axes fixed it ...
-  double hub_sigma_lines_widths = 0.3;   // ... and when only the lines did, in tower widths
-  double single_edge_side_widths = 1.5;  // a hub this far from a lone tower edge is on its side
+  double hub_sigma_axes_px = 0.7;       // hub uncertainty when blade axes fixed it ...
+  double hub_sigma_lines_widths = 0.3;  // ... and when only the lines did, in tower widths
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).

@@ -22,15 +22,8 @@ struct YawEstimate {
   double sigma_deg = NAN;
   double delta_px = NAN;          // hub x minus the tower axis at the hub's row
   const char* reason = "no-hub";  // "ok", "no-hub", "no-tower-axis", "no-distance", "out-of-domain"
-  // The side the rotor axis is on (+1: right), from the sign of the gap, known even when its
-  // size is not (no distance, or a gap beyond asin's domain); 0 when the gap is too small to
-  // tell or unmeasured.
-  int direction = 0;
   bool ok() const { return std::isfinite(yaw_deg); }
 };
-
-// +1 or -1 when `delta_px` is clearly away from 0 given its uncertainty, else 0.
-int gap_direction(double delta_px, double sigma_px);
 
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,

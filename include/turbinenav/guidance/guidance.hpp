@@ -33,8 +33,7 @@ struct GuidanceParams {
   double yaw_rate_gain = 1.5;  // deg/s per degree of bearing error
   double climb_gain = 0.4;     // m/s per degree of elevation error
   double lateral_gain = 0.12;  // m/s per degree of relative yaw
-  double unknown_yaw_lateral = 0.6;  // m/s toward the axis's side while the yaw is unmeasurable
-  double forward_gain = 0.25;        // m/s per metre of distance error
+  double forward_gain = 0.25;  // m/s per metre of distance error
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
@@ -47,7 +46,6 @@ struct GuidanceInput {
   double hub_x = NAN, hub_y = NAN;  // tracked hub, pixels
   double distance_m = NAN;          // filtered; NaN when unknown
   double yaw_deg = NAN;             // filtered; NaN when unknown
-  int yaw_direction = 0;            // with yaw unknown, the side of the rotor axis (+1 right)
   int width = 0, height = 0;        // frame size
   double focal_px = 0.0;
 };

@@ -46,9 +46,6 @@ struct NavFrame {
   double yaw_deg = NAN, yaw_sigma_deg = NAN;        // filtered
   double distance_measured_m = NAN;                 // this frame alone
   double yaw_measured_deg = NAN;
-  // While the yaw is unknown: the side the rotor axis is on (+1 right, -1 left), agreed over
-  // recent fresh frames; 0 when not known.
-  int yaw_direction = 0;
 
   double blades_deg[3] = {NAN, NAN, NAN};
   int blade_count = 0;
@@ -87,7 +84,6 @@ class Navigator {
   Guidance guidance_;
   FrameEstimate estimate_;
   NavFrame frame_;
-  double direction_vote_ = 0.0;  // running mean of recent fresh directions, -1..1
 };
 
 }  // namespace turbinenav
