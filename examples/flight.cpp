@@ -4,7 +4,8 @@
 // mavlinksink sends the set-points; the overlaid video is encoded to WebM.
 // The flight ends when ARRIVED has held for 3 s (or at --max-time). Writes
 // flight.webm, telemetry.jsonl, trajectory.csv and log.csv (for plot_flight.py)
-// and prints where the UAV ended up.
+// and prints where the UAV ended up. Exit status: 0 on target (ARRIVED, within 1.5 m and
+// 7 deg by the truth), 3 ARRIVED but off that target, 4 not arrived, 1 an error.
 //
 //   turbinenav-flight [--distance M] [--yaw DEG] [--heading DEG] [--seed N] [--wind M/S]
 //                     [--max-time S] [--port N] [--out DIR]
@@ -236,5 +237,5 @@ int main(int argc, char** argv) {
       last_t, distance, o.desired, yaw, final_frame.task.c_str(), min_clearance);
   std::printf("flight: video %s/flight.webm, telemetry %s/telemetry.jsonl, log %s/log.csv\n",
               o.out.c_str(), o.out.c_str(), o.out.c_str());
-  return on_target ? 0 : 3;
+  return on_target ? 0 : arrived ? 3 : 4;
 }

@@ -15,6 +15,7 @@ out=out/flight
 for ((i = 1; i <= $#; i++)); do [ "${!i}" = "--out" ] && { j=$((i + 1)); out=${!j}; }; done
 status=0
 build/examples/turbinenav-flight --out "$out" "$@" || status=$?
+# 3 and 4 are verdicts (arrived off target, not arrived), printed above; 1 and 2 are errors.
+if [ "$status" -eq 1 ] || [ "$status" -eq 2 ]; then exit "$status"; fi
 /usr/bin/python3 examples/plot_flight.py "$out/log.csv" "$out"
 echo "main job: video $out/flight.webm (opens in a browser), plots $out/trajectory.png, $out/distance.png, $out/yaw.png"
-exit "$status"
