@@ -161,6 +161,11 @@ static void post_link_message(GstMavlinkSink* self, const char* state, const Ses
 
 static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now) {
   SinkState& st = *self->state;
+  // Settings change under the object lock from the application's thread.
+  GST_OBJECT_LOCK(self);
+  const double heartbeat_timeout_s = st.settings.session.heartbeat_timeout_s;
+  const double attitude_rate_hz = st.settings.attitude_rate_hz;
+  GST_OBJECT_UNLOCK(self);
   switch (e.kind) {
     case SessionEvent::Kind::kAutopilotFound:
       GST_INFO_OBJECT(self, "autopilot found, mode %u, %s", e.custom_mode,
@@ -168,18 +173,15 @@ static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now
       post_link_message(self, "connected", &e);
       break;
     case SessionEvent::Kind::kAutopilotLost:
-      GST_ELEMENT_WARNING(
-          self, RESOURCE, READ, ("Lost the autopilot's heartbeat."),
-          ("no HEARTBEAT for %.1f s: commanding nothing", st.settings.session.heartbeat_timeout_s));
+      GST_ELEMENT_WARNING(self, RESOURCE, READ, ("Lost the autopilot's heartbeat."),
+                          ("no HEARTBEAT for %.1f s: commanding nothing", heartbeat_timeout_s));
       post_link_message(self, "lost", nullptr);
       break;
     case SessionEvent::Kind::kModeChanged:
       post_link_message(self, "mode", &e);
       break;
     case SessionEvent::Kind::kAttitude: {
-      if (st.last_attitude_s >= 0.0 &&
-          now - st.last_attitude_s < 1.0 / st.settings.attitude_rate_hz)
-        break;
+      if (st.last_attitude_s >= 0.0 && now - st.last_attitude_s < 1.0 / attitude_rate_hz) break;
       st.last_attitude_s = now;
       GstEvent* ev = gst_turbine_nav_attitude_event_new(e.roll_deg, e.pitch_deg);
       if (ev) gst_pad_push_event(GST_BASE_SINK_PAD(self), ev);

@@ -1,22 +1,15 @@
 #include "turbinenav/gstturbinenavmeta.h"
 
 #include <math.h>
-#include <string.h>
 
 #include <gst/video/video.h>
 
-#include "scale_transform.h"
+#include "meta_common.h"
 
 GType gst_turbine_nav_meta_api_get_type(void) {
   static GType type = 0;
-  /* Tagged like GstVideoRegionOfInterestMeta: video-related, depends on the frame's size and
-   * orientation, so converters keep it and scalers transform it. */
-  static const gchar* tags[] = {GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR,
-                                GST_META_TAG_VIDEO_ORIENTATION_STR, NULL};
-  if (g_once_init_enter(&type)) {
-    GType t = gst_meta_api_type_register("GstTurbineNavMetaAPI", tags);
-    g_once_init_leave(&type, t);
-  }
+  if (g_once_init_enter(&type))
+    g_once_init_leave(&type, turbinenav_meta_api_register("GstTurbineNavMetaAPI"));
   return type;
 }
 
@@ -72,23 +65,14 @@ static gboolean turbine_nav_meta_transform(GstBuffer* dest, GstMeta* meta, GstBu
                                            GQuark type, gpointer data) {
   (void)buffer;
   const GstTurbineNavMeta* src = (const GstTurbineNavMeta*)meta;
-  gdouble sx = 1.0, sy = 1.0;
-  gint width = src->width, height = src->height;
-
-  if (GST_VIDEO_META_TRANSFORM_IS_SCALE(type)) {
-    const GstVideoMetaTransform* trans = data;
-    if (!turbinenav_scale_factors(trans, &sx, &sy)) return FALSE;
-    width = GST_VIDEO_INFO_WIDTH(trans->out_info);
-    height = GST_VIDEO_INFO_HEIGHT(trans->out_info);
-  } else if (!GST_META_TRANSFORM_IS_COPY(type)) {
-    return FALSE; /* an unknown transform: dropping is safer than carrying wrong pixels */
-  }
-
+  gdouble sx, sy;
+  gint width, height;
+  if (!turbinenav_meta_transform_factors(type, data, src->width, src->height, &sx, &sy, &width,
+                                         &height))
+    return FALSE;
   GstTurbineNavMeta* out = gst_buffer_add_turbine_nav_meta(dest);
   if (out == NULL) return FALSE;
-  const GstMeta header = out->meta;
-  memcpy(out, src, sizeof *out);
-  out->meta = header;
+  turbinenav_meta_copy_body(&out->meta, &src->meta, sizeof *out);
   if (sx != 1.0 || sy != 1.0 || width != src->width || height != src->height)
     scale_meta(out, sx, sy, width, height);
   return TRUE;
