@@ -18,6 +18,7 @@ core_sources = files(
   'vision/geometry.cpp',
   'vision/hub.cpp',
   'vision/lines.cpp',
+  'vision/search_window.cpp',
   'vision/tower.cpp',
   'video/grey_view.cpp',
   'video/pixel_format.cpp',

@@ -17,6 +17,7 @@ unit_tests = {
   'tower' : 'unit/test_tower.cpp',
   'blades' : 'unit/test_blades.cpp',
   'hub' : 'unit/test_hub.cpp',
+  'search' : 'unit/test_search.cpp',
   'hard-cases' : 'unit/test_hard_cases.cpp',
   'estimation' : 'unit/test_estimation.cpp',
   'tracking' : 'unit/test_tracking.cpp',
@@ -40,7 +41,7 @@ test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true, 
 
 if get_option('benchmarks')
   benchmark_dep = dependency('benchmark')
-  executable('bench-core', 'bench/bench_core.cpp',
+  executable('bench-core', 'bench/bench_core.cpp', 'bench/alloc_counter.cpp',
     dependencies : [core_dep, benchmark_dep],
     include_directories : include_directories('support'),
     link_with : test_support)

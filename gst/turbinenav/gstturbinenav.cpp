@@ -406,7 +406,8 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
       strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
     }
     Canvas canvas(format, width, height, planes, strides);
-    draw_overlay(canvas, f, st.navigator.detection(), st.active.nav.guidance, camera.fx);
+    draw_overlay(canvas, f, st.navigator.detection(), st.navigator.work_scale(),
+                 st.active.nav.guidance, camera.fx);
   }
 
   const guint64 number = st.frames++;

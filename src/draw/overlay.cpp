@@ -17,16 +17,13 @@ constexpr Rgb kTracked{255, 230, 0};
 constexpr Rgb kBox{255, 255, 255};
 constexpr Rgb kCommand{255, 0, 255};
 constexpr Rgb kText{255, 255, 255};
+constexpr Rgb kWindow{150, 150, 150};
 
-cv::Point2d pt(cv::Point2f p) {
-  return {p.x, p.y};
-}
-
-void draw_segments(Canvas& c, const Detection& d, const std::vector<int>& indices, Rgb colour,
-                   int thickness) {
+void draw_segments(Canvas& c, const Detection& d, const WorkScale& s,
+                   const std::vector<int>& indices, Rgb colour, int thickness) {
   for (int i : indices)
     if (i >= 0 && i < static_cast<int>(d.lines.size()))
-      c.line(pt(d.lines[i].a), pt(d.lines[i].b), colour, thickness);
+      c.line(s.to_frame(d.lines[i].a), s.to_frame(d.lines[i].b), colour, thickness);
 }
 
 void draw_hub(Canvas& c, const NavFrame& f, int thick) {
@@ -80,12 +77,17 @@ void format_value(char* out, std::size_t n, const char* label, double v, const c
 
 }  // namespace
 
-void draw_overlay(Canvas& c, const NavFrame& f, const Detection& d, const GuidanceParams& g,
-                  double focal_px) {
+void draw_overlay(Canvas& c, const NavFrame& f, const Detection& d, const WorkScale& s,
+                  const GuidanceParams& g, double focal_px) {
   const int thick = std::max(1, c.height() / 360);
-  if (const Tower* t = d.tower()) draw_segments(c, d, t->lines, kTower, thick);
+  const cv::Rect& w = d.window;
+  if (w.area() > 0 &&
+      (w.x > 0 || w.y > 0 || w.width < d.window_of.width || w.height < d.window_of.height))
+    c.rectangle(s.to_frame(w.x - 0.5, w.y - 0.5), s.to_frame(w.br().x - 0.5, w.br().y - 0.5),
+                kWindow, 1);
+  if (const Tower* t = d.tower()) draw_segments(c, d, s, t->lines, kTower, thick);
   for (const Blade& b : d.blades)
-    draw_segments(c, d, b.lines, kBlade, thick);
+    draw_segments(c, d, s, b.lines, kBlade, thick);
 
   if (focal_px > 0.0) {
     const double half = focal_px * std::tan(deg2rad(g.box_deg));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace turbinenav {
 
 Navigator::Navigator(const NavigatorParams& params)
@@ -29,13 +31,42 @@ void Navigator::reset() {
   guidance_.reset();
   estimate_ = FrameEstimate{};
   frame_ = NavFrame{};
+  frames_since_full_search_ = 0;
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
                                    double pitch_deg, const Intrinsics& camera) {
-  const Detection& d = detector_.detect(grey, roll_deg);
-  estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg, camera,
-                             params_.turbine, params_.estimator);
+  const cv::Mat* work = &grey;
+  Intrinsics work_camera = camera;
+  scale_ = WorkScale{};
+  if (params_.max_work_height > 0 && grey.rows > params_.max_work_height) {
+    // A whole factor keeps OpenCV on its fast path and the pixel grids aligned.
+    const int f = (grey.rows + params_.max_work_height - 1) / params_.max_work_height;
+    const cv::Size size(grey.cols / f, grey.rows / f);
+    if (size.width >= 1) {
+      cv::resize(grey(cv::Rect(0, 0, size.width * f, size.height * f)), work_, size, 0.0, 0.0,
+                 cv::INTER_AREA);
+      work = &work_;
+      work_camera = camera.downsampled(f);
+      scale_ = WorkScale{f};
+    }
+  }
+
+  SearchHint hint;
+  if (tracker_.measured()) {
+    const Eigen::Vector2d p = tracker_.predicted_position(time_s);
+    hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)
+      hint.window = search_window(detector_.last(), hint.hub, tracker_.position_sigma_px(),
+                                  work->size(), params_.detector.lines, params_.window);
+  }
+  if (hint.window.area() == 0)
+    frames_since_full_search_ = 0;
+  else
+    hint.coarse = detector_.last().scale_px >= params_.coarse_min_tower_px;
+  const Detection& d = detector_.detect(*work, roll_deg, hint);
+  estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
+                             work_camera, params_.turbine, params_.estimator);
 
   // Blade axes pin the hub to about a pixel; lines alone to a fraction of the tower's width.
   const double hub_sigma =
@@ -53,14 +84,18 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   f.detected = d.found;
   f.fresh = fresh;
   f.track = tracker_.state();
+  auto to_frame = [this](double x, double y) {
+    const cv::Point2d p = scale_.to_frame(x, y);
+    return Eigen::Vector2d(p.x, p.y);
+  };
   if (tracker_.valid()) {
-    f.hub = tracker_.position();
-    f.hub_covariance = tracker_.position_covariance();
+    f.hub = to_frame(tracker_.position().x(), tracker_.position().y());
+    f.hub_covariance = tracker_.position_covariance() * (scale_.factor * scale_.factor);
   }
-  if (d.found) f.hub_measured = Eigen::Vector2d(d.hub.x, d.hub.y);
+  if (d.found) f.hub_measured = to_frame(d.hub.x, d.hub.y);
   if (const Tower* tower = d.tower()) {
-    f.tower_top = Eigen::Vector2d(tower->top.x, tower->top.y);
-    f.tower_width_px = estimate_.range.width_at_top_px;
+    f.tower_top = to_frame(tower->top.x, tower->top.y);
+    f.tower_width_px = estimate_.range.width_at_top_px * scale_.factor;
   }
   f.distance_m = distance_.value();
   f.distance_sigma_m = distance_.sigma();

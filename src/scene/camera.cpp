@@ -14,6 +14,19 @@ Intrinsics Intrinsics::from_hfov(int width, int height, double hfov_deg) {
   return k;
 }
 
+Intrinsics Intrinsics::downsampled(int factor) const {
+  // Fine pixel centres s*x + (s - 1)/2 fall on coarse pixel centres x.
+  Intrinsics k = *this;
+  const double s = factor;
+  k.width = width / factor;
+  k.height = height / factor;
+  k.fx = fx / s;
+  k.fy = fy / s;
+  k.cx = (cx - (s - 1.0) / 2.0) / s;
+  k.cy = (cy - (s - 1.0) / 2.0) / s;
+  return k;
+}
+
 Intrinsics Intrinsics::supersampled(int factor) const {
   // A coarse pixel centre x covers fine pixels [s*x, s*x + s - 1]; its centre
   // in fine coordinates is s*x + (s - 1)/2.

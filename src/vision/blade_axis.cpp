@@ -156,7 +156,13 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   return true;
 }
 
-bool intersect_axes(const std::vector<BladeAxis>& axes, cv::Point2d& point) {
+namespace {
+
+double miss_px(const BladeAxis& ax, cv::Point2d p) {
+  return std::abs(ax.direction.x * (p.y - ax.point.y) - ax.direction.y * (p.x - ax.point.x));
+}
+
+bool least_squares_crossing(const std::vector<BladeAxis>& axes, cv::Point2d& point) {
   if (axes.size() < 2) return false;
   double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
   for (const BladeAxis& ax : axes) {
@@ -170,6 +176,27 @@ bool intersect_axes(const std::vector<BladeAxis>& axes, cv::Point2d& point) {
   if (!(det > 0.05 * trace * trace)) return false;
   point = cv::Point2d((a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det);
   return true;
+}
+
+}  // namespace
+
+bool intersect_axes(std::vector<BladeAxis>& axes, cv::Point2d& point, double max_miss_px) {
+  // The weakest fit (fewest stations, then the largest residual) is judged
+  // against the crossing of the others: a crossing of all would spread its
+  // error over the good ones, and the others' misses from a crossing that
+  // includes it say nothing about them.
+  while (axes.size() > 2) {
+    auto weakest = std::min_element(axes.begin(), axes.end(), [](const auto& a, const auto& b) {
+      return a.stations != b.stations ? a.stations < b.stations : a.rms_px > b.rms_px;
+    });
+    const BladeAxis candidate = *weakest;
+    axes.erase(weakest);
+    cv::Point2d others;
+    if (least_squares_crossing(axes, others) && miss_px(candidate, others) > max_miss_px) continue;
+    axes.push_back(candidate);
+    break;
+  }
+  return least_squares_crossing(axes, point);
 }
 
 }  // namespace turbinenav

@@ -1,9 +1,24 @@
 #include "turbinenav/vision/detector.hpp"
 
 #include <algorithm>
+#include <chrono>
+
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace turbinenav {
+
+namespace {
+
+// Milliseconds since `start`, and restarts it.
+double lap_ms(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
+  start = now;
+  return ms;
+}
+
+}  // namespace
 
 const char* to_string(DetectFailure failure) {
   switch (failure) {
@@ -25,7 +40,7 @@ const char* to_string(DetectFailure failure) {
   return "?";
 }
 
-const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
+const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const SearchHint& hint) {
   Detection& r = result_;
   r.found = false;
   r.failure = DetectFailure::kNoLines;
@@ -37,19 +52,35 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
   r.axes.clear();
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
+  r.times = {};
+  const cv::Rect frame(0, 0, grey.cols, grey.rows);
+  r.window = hint.window.area() > 0 ? hint.window & frame : frame;
+  r.window_of = grey.size();
+  // A level of half size needs enough pixels to show a tower and blades as lines.
+  r.coarse = coarse_ =
+      hint.coarse && r.window.width >= 2 * kMinFrameSide && r.window.height >= 2 * kMinFrameSide;
   if (grey.empty() || grey.rows < kMinFrameSide || grey.cols < kMinFrameSide) {
     r.lines.clear();
     r.failure = DetectFailure::kFrameTooSmall;
     return r;
   }
 
-  r.thresholds = edge_detector_.detect(grey, params_.edges, edges_);
-  line_detector_.detect(edges_, params_.lines, r.lines);
+  auto clock = std::chrono::steady_clock::now();
+  if (r.coarse) {
+    find_lines_coarse(grey);
+    r.times.lines_ms = lap_ms(clock);
+  } else {
+    r.thresholds = edge_detector_.detect(grey, params_.edges, edges_, r.window);
+    r.times.edges_ms = lap_ms(clock);
+    line_detector_.detect(edges_, params_.lines, r.lines, r.window);
+    r.times.lines_ms = lap_ms(clock);
+  }
   if (r.lines.empty()) return r;
 
   const cv::Size size = grey.size();
   // Every tower edge is kept out of the blade search, whichever tower wins.
   find_towers(r.lines, edge_detector_.smoothed(), roll_deg, params_.tower, r.towers, excluded_);
+  r.times.towers_ms = lap_ms(clock);
   if (r.towers.empty()) {
     r.failure = DetectFailure::kNoTower;
     return r;
@@ -57,7 +88,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
 
   const int tries = std::min<int>(params_.max_tower_candidates, static_cast<int>(r.towers.size()));
   for (int i = 0; i < tries; ++i) {
-    if (try_tower(i, size, roll_deg)) {
+    if (try_tower(i, size, roll_deg, hint.hub)) {
       r.found = true;
       r.failure = DetectFailure::kNone;
       break;
@@ -66,11 +97,63 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg) {
   return r;
 }
 
-bool Detector::try_tower(int index, cv::Size size, double roll_deg) {
+void Detector::find_lines_coarse(const cv::Mat& grey) {
+  Detection& r = result_;
+  auto clock = std::chrono::steady_clock::now();
+  // The full-resolution smoothed image serves the sub-pixel steps; its half is
+  // smooth enough to find edges on without another blur.
+  edge_detector_.smooth(grey, params_.edges, r.window);
+  const cv::Size half(r.window.width / 2, r.window.height / 2);
+  cv::resize(edge_detector_.smoothed()(cv::Rect(r.window.tl(), half * 2)), coarse_input_, half, 0.0,
+             0.0, cv::INTER_AREA);
+  EdgeParams coarse_edges = params_.edges;
+  coarse_edges.blur_sigma = 0.0;
+  r.thresholds = coarse_detector_.detect(coarse_input_, coarse_edges, edges_);
+  r.times.edges_ms = lap_ms(clock);
+  // Lengths are fractions of the frame's height, not the window's.
+  LineParams lines = params_.lines;
+  const double shrink = static_cast<double>(grey.rows) / half.height;
+  lines.votes_frac *= shrink * 0.5;
+  lines.min_length_frac *= shrink * 0.5;
+  lines.max_gap_frac *= shrink * 0.5;
+  // Half as many angles too: a segment has half the pixels to pin its angle with.
+  lines.theta_deg *= 2.0;
+  line_detector_.detect(edges_, lines, r.lines);
+  // Centre of a half-resolution pixel c: 2c + 0.5 in the window.
+  const cv::Point2f offset(r.window.x + 0.5f, r.window.y + 0.5f);
+  for (Segment& s : r.lines) {
+    s.a = s.a * 2.f + offset;
+    s.b = s.b * 2.f + offset;
+  }
+}
+
+// Follows the tower's edges up the edge map past the end of their segments, at
+// whichever level the edges are.
+void Detector::extend_top(Tower& tower, int height) {
+  const int gap = params_.tower_top_gap_px(height);
+  if (!coarse_) {
+    extend_tower_top(edges_, gap, tower);
+    return;
+  }
+  const cv::Point2f offset(result_.window.x + 0.5f, result_.window.y + 0.5f);
+  auto down = [&](cv::Point2f p) { return (p - offset) * 0.5f; };
+  Tower& t = coarse_tower_;
+  t.two_edges = tower.two_edges;
+  t.left = {down(tower.left.a), down(tower.left.b)};
+  t.right = {down(tower.right.a), down(tower.right.b)};
+  t.top = down(tower.top);
+  extend_tower_top(edges_, std::max(1, gap / 2), t);
+  const cv::Point2f top = t.top * 2.f + offset;
+  if (top.y < tower.top.y) tower.top = top;
+  if (tower.two_edges) tower.width_at_top_px = tower.width_at(tower.top.y);
+}
+
+bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f prior) {
   Detection& r = result_;
   Tower& tower = r.towers[index];
   r.tower_index = index;
-  extend_tower_top(edges_, params_.tower_top_gap_px(size.height), tower);
+  auto clock = std::chrono::steady_clock::now();
+  extend_top(tower, size.height);
   const float fallback = static_cast<float>(params_.fallback_width_frac * size.height);
   r.scale_px = tower.two_edges && tower.width_at_top_px > 1.f ? tower.width_at_top_px : fallback;
   r.hub_guess = tower.top;
@@ -89,7 +172,9 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg) {
   vote_blades(r.blades, bp, r.rejected_blades);
   // Two blades pass the vote whatever their angle, and many false ones can
   // out-vote the true: then the most complete consistent rotor is taken.
-  if (!is_rotor(r.blades, bp) && !best_rotor(groups_, bp, r.blades, r.rejected_blades)) {
+  const bool rotor = is_rotor(r.blades, bp) || best_rotor(groups_, bp, r.blades, r.rejected_blades);
+  r.times.blades_ms += lap_ms(clock);
+  if (!rotor) {
     r.failure = groups_.size() < static_cast<size_t>(params_.min_blades)
                     ? DetectFailure::kTooFewBlades
                     : DetectFailure::kBladesInconsistent;
@@ -99,20 +184,20 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg) {
     r.failure = DetectFailure::kTooFewBlades;
     return false;
   }
-  if (!locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub, r.intersections,
-                  r.hub)) {
-    r.failure = DetectFailure::kNoHub;
-    return false;
-  }
-  if (params_.refine_with_axes) refine_with_axes(roll_deg);
-  return true;
+  const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
+                              r.intersections, r.hub);
+  if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, prior);
+  r.times.hub_ms += lap_ms(clock);
+  if (!hub) r.failure = DetectFailure::kNoHub;
+  return hub;
 }
 
-void Detector::refine_with_axes(double roll_deg) {
+void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
   Detection& r = result_;
-  const cv::Point2d start(r.hub.x, r.hub.y);
-  cv::Point2d hub = start;
+  const cv::Point2d line_hub(r.hub.x, r.hub.y);
   const double max_shift = params_.axes_max_shift_widths * r.scale_px;
+  const double max_miss =
+      std::max(params_.axes_min_miss_px, params_.axes_max_miss_widths * r.scale_px);
   const double down = wrap_deg(180.0 - roll_deg);
   directions_.clear();
   for (const Blade& b : r.blades)
@@ -123,22 +208,42 @@ void Detector::refine_with_axes(double roll_deg) {
     const double bisector = wrap_deg(a + 0.5 * std::remainder(b - a, 360.0));
     directions_.push_back(wrap_deg(bisector + 180.0));
   }
-  // Twice: the profiles are placed from the hub, so a better hub places them better.
-  for (int round = 0; round < 2; ++round) {
-    axes_.clear();
-    for (double angle : directions_) {
-      // In front of the tower a blade's edges are lost among the tower's own.
-      if (angle_between_deg(angle, down) < params_.axes_tower_clearance_deg) continue;
-      BladeAxis axis;
-      if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
-        axes_.push_back(axis);
+  // The profiles are placed from a hub: the lines' crossing, and the track's
+  // prediction when there is one near it (lines at half resolution, or a blade
+  // half hidden, put the crossing pixels off). The seed whose axes fit best wins.
+  cv::Point2d seeds[2] = {line_hub, cv::Point2d(prior.x, prior.y)};
+  const bool have_prior = std::isfinite(prior.x) && std::isfinite(prior.y) &&
+                          std::hypot(prior.x - line_hub.x, prior.y - line_hub.y) <= max_shift;
+  int best_stations = 0;
+  for (int s = 0; s < (have_prior ? 2 : 1); ++s) {
+    cv::Point2d hub = seeds[s];
+    bool refined_once = false;
+    // Twice: a better hub places the profiles better.
+    for (int round = 0; round < 2; ++round) {
+      axes_.clear();
+      for (double angle : directions_) {
+        // In front of the tower a blade's edges are lost among the tower's own.
+        if (angle_between_deg(angle, down) < params_.axes_tower_clearance_deg) continue;
+        BladeAxis axis;
+        if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
+          axes_.push_back(axis);
+      }
+      cv::Point2d refined;
+      if (!intersect_axes(axes_, refined, max_miss)) break;
+      if (std::hypot(refined.x - line_hub.x, refined.y - line_hub.y) > max_shift) break;
+      hub = refined;
+      refined_once = true;
+      seed_axes_ = axes_;
     }
-    cv::Point2d refined;
-    if (!intersect_axes(axes_, refined)) return;
-    if (std::hypot(refined.x - start.x, refined.y - start.y) > max_shift) return;
-    hub = refined;
-    r.hub = cv::Point2f(hub);
-    r.axes = axes_;
+    if (!refined_once) continue;
+    int stations = 0;
+    for (const BladeAxis& a : seed_axes_)
+      stations += a.stations;
+    if (stations > best_stations) {
+      best_stations = stations;
+      r.hub = cv::Point2f(hub);
+      r.axes = seed_axes_;
+    }
   }
 }
 

@@ -297,9 +297,10 @@ TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
   GstBuffer* out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 5 * kFrame);
   const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
   EXPECT_EQ(m->width, 960);
-  // A fresh track at the new hub, not the old one's prediction dragged by a rejected jump.
+  // A fresh track at the new hub, not the old one's prediction dragged by a rejected jump
+  // (the old hub is 240 px away). 960x540 is searched at half size: 2 px there is 4 here.
   EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_FRESH);
-  EXPECT_LT(std::hypot(m->hub_x - big.truth.hub_px.x(), m->hub_y - big.truth.hub_px.y()), 3.0);
+  EXPECT_LT(std::hypot(m->hub_x - big.truth.hub_px.x(), m->hub_y - big.truth.hub_px.y()), 5.0);
   gst_buffer_unref(out);
 }
 

@@ -118,3 +118,36 @@ TEST(Hub, FoundOnClearViewsWithAMedianUnderTwoPixels) {
   std::sort(errors.begin(), errors.end());
   EXPECT_LT(errors[errors.size() / 2], 2.0);
 }
+
+TEST(Hub, AnAxisMissingTheOthersCrossingIsDropped) {
+  const cv::Point2d hub(240.0, 120.0);
+  std::vector<BladeAxis> axes;
+  for (double deg : {20.0, 140.0}) {
+    BladeAxis a;
+    const double r = deg * CV_PI / 180.0;
+    a.direction = cv::Point2d(std::sin(r), -std::cos(r));
+    a.point = hub + a.direction * 40.0;
+    a.stations = 14;
+    a.rms_px = 0.1;
+    axes.push_back(a);
+  }
+  // The third fitted to the nacelle's edge, near a blade's direction, passing
+  // 5 px below the hub, on few stations.
+  BladeAxis nacelle;
+  nacelle.direction = cv::Point2d(-1.0, -0.09) / std::hypot(1.0, 0.09);
+  nacelle.point = hub + cv::Point2d(-30.0, 5.0 + 2.7);
+  nacelle.stations = 5;
+  nacelle.rms_px = 0.8;
+  axes.push_back(nacelle);
+  std::vector<BladeAxis> kept = axes;
+  cv::Point2d crossing;
+  ASSERT_TRUE(intersect_axes(kept, crossing, 2.0));
+  EXPECT_EQ(kept.size(), 2u);
+  EXPECT_NEAR(crossing.x, hub.x, 0.01);
+  EXPECT_NEAR(crossing.y, hub.y, 0.01);
+  // Without a limit all three are kept and the crossing is pulled off.
+  kept = axes;
+  ASSERT_TRUE(intersect_axes(kept, crossing));
+  EXPECT_EQ(kept.size(), 3u);
+  EXPECT_GT(std::hypot(crossing.x - hub.x, crossing.y - hub.y), 1.5);
+}

@@ -129,3 +129,17 @@ TEST(ScalarFilter, FollowsARealStepAndForgetsAfterAGap) {
   filter.update(10.0, NAN, 0.5);
   EXPECT_TRUE(std::isnan(filter.value()));
 }
+
+TEST(ScalarFilter, LeavesAWrongFirstLevelThoughItSometimesRecurs) {
+  // Started on a wrong reading (a shading line taken for the tower's outline),
+  // then two good readings for every wrong one: the filter must end on the good level.
+  ScalarFilter f({1.5, 3.5, 15, 3.0});
+  double t = 0.0;
+  f.update(t, 105.0, 1.5);
+  for (int i = 1; i < 150; ++i) {
+    t += 0.1;
+    const bool wrong = i % 3 == 0;
+    f.update(t, wrong ? 105.0 + 0.1 * (i % 5) : 62.0 + 0.2 * (i % 4), wrong ? 1.5 : 0.5);
+  }
+  EXPECT_NEAR(f.value(), 62.3, 1.0);
+}

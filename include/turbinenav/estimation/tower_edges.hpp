@@ -14,7 +14,7 @@ namespace turbinenav {
 struct TowerEdgeParams {
   int max_rows = 60;             // profiles per edge
   double search_px = 3.0;        // around the Hough edge
-  double outward_widths = 0.5;   // and this far outward (tower widths) for a shaded limb's outline
+  double outward_widths = 0.75;  // and this far outward (tower widths) for a shaded limb's outline
   double outer_peak_frac = 0.4;  // an outline peak this strong relative to the strongest
   double strip_min_step = 6.0;   // grey levels between the strip it adds and the background
   double ramp_offset_px = 1.5;   // an outline this far beyond the edge found makes it a ramp

@@ -14,6 +14,7 @@
 #include "turbinenav/tracking/hub_tracker.hpp"
 #include "turbinenav/tracking/scalar_filter.hpp"
 #include "turbinenav/vision/detector.hpp"
+#include "turbinenav/vision/search_window.hpp"
 
 namespace turbinenav {
 
@@ -27,6 +28,25 @@ struct NavigatorParams {
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
   GuidanceParams guidance;
   TurbineModel turbine;
+  // Taller frames are searched downscaled (area average over the smallest
+  // whole number of pixels that brings them to this height or less): the method
+  // needs a tower a few pixels wide, not megapixels. 0 = never.
+  int max_work_height = 400;
+  bool search_window = true;   // while tracked, search only around the hub and the tower ...
+  int full_search_every = 10;  // ... but the whole frame every this many frames
+  // A tracked tower at least this wide (work pixels) is searched for at half
+  // resolution: it is still 7 pixels wide there.
+  double coarse_min_tower_px = 14.0;
+  SearchWindowParams window;
+};
+
+// From the frame the navigator searched (the work image) to the frame it was given.
+struct WorkScale {
+  int factor = 1;  // frame pixels per work pixel, in each direction
+  cv::Point2d to_frame(double wx, double wy) const {
+    return {factor * wx + 0.5 * (factor - 1), factor * wy + 0.5 * (factor - 1)};
+  }
+  cv::Point2d to_frame(cv::Point2f p) const { return to_frame(p.x, p.y); }
 };
 
 // What is known after one frame. NaN for anything unknown.
@@ -72,7 +92,9 @@ class Navigator {
                           const Intrinsics& camera);
 
   const NavFrame& last() const { return frame_; }
+  // The last detection, in work-image coordinates (see work_scale).
   const Detection& detection() const { return detector_.last(); }
+  const WorkScale& work_scale() const { return scale_; }
   const FrameEstimate& estimate() const { return estimate_; }
   const HubTracker& tracker() const { return tracker_; }
 
@@ -84,6 +106,9 @@ class Navigator {
   Guidance guidance_;
   FrameEstimate estimate_;
   NavFrame frame_;
+  cv::Mat work_;
+  WorkScale scale_;
+  int frames_since_full_search_ = 0;
 };
 
 }  // namespace turbinenav

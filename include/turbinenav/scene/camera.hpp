@@ -25,6 +25,9 @@ struct Intrinsics {
   // The same optics sampled `factor` times finer in both directions, so that an
   // area-average downsampling by `factor` lands exactly on this camera's pixels.
   Intrinsics supersampled(int factor) const;
+  // The inverse: the same optics averaged over `factor` x `factor` pixels
+  // (a partial last column or row dropped).
+  Intrinsics downsampled(int factor) const;
   double hfov_deg() const;
 };
 

@@ -5,6 +5,8 @@
 // uncertainty grows past a limit.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 
 namespace turbinenav {
@@ -43,6 +45,10 @@ class HubTracker {
 
   Eigen::Vector2d position() const { return x_.head<2>(); }
   Eigen::Vector2d velocity() const { return x_.tail<2>(); }
+  // Where the hub will be at `time_s` if it keeps its velocity.
+  Eigen::Vector2d predicted_position(double time_s) const {
+    return x_.head<2>() + std::max(0.0, time_s - time_s_) * x_.tail<2>();
+  }
   Eigen::Matrix2d position_covariance() const { return p_.topLeftCorner<2, 2>(); }
   double position_sigma_px() const;  // worst axis
   double time_since_measurement(double time_s) const { return time_s - last_measurement_s_; }

@@ -1,9 +1,13 @@
 // A one-dimensional Kalman filter for slowly changing quantities (distance,
 // relative yaw): the value is a random walk; each measurement comes with its
-// own sigma; one far outside the innovation's spread is rejected, and a run of
-// them restarts the filter at the new level (the quantity really changed).
+// own sigma; one far outside the innovation's spread is rejected. When the
+// rejected outnumber the accepted by max_rejections, the level is wrong (the
+// quantity really changed, or the filter started on an outlier): it restarts
+// at the median of the recent rejected ones. An occasional measurement at the
+// old level delays that but does not undo it.
 #pragma once
 
+#include <array>
 #include <cmath>
 
 namespace turbinenav {
@@ -11,7 +15,7 @@ namespace turbinenav {
 struct ScalarFilterParams {
   double process_sigma_per_s = 1.0;  // how fast the true value may wander, units/sqrt(s)
   double gate_sigma = 3.5;
-  int max_rejections = 4;
+  int max_rejections = 4;  // rejected less accepted since the level last held (at most 32)
   double max_gap_s = 3.0;  // a longer gap without a measurement starts over
 };
 
@@ -31,12 +35,17 @@ class ScalarFilter {
   bool last_rejected() const { return last_rejected_; }
 
  private:
+  void restart(double time_s, double z, double sigma);
+
   ScalarFilterParams params_;
   bool initialised_ = false;
   double value_ = 0.0, variance_ = 0.0;
   double time_s_ = 0.0, last_measurement_s_ = 0.0;
-  int rejections_ = 0;
   bool last_rejected_ = false;
+  int net_rejections_ = 0;
+  std::array<double, 32> rejected_{};  // the latest rejected measurements, a ring
+  std::array<double, 32> rejected_sigma_{};
+  int rejected_count_ = 0;
 };
 
 }  // namespace turbinenav

@@ -3,6 +3,7 @@
 // through their midpoints. Blades radiate from the hub, so the axes cross there.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -35,6 +36,10 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
 
 // Least-squares crossing of the axes, each weighted equally (their offsets from
 // the hub, a blade's chord asymmetry, then cancel by the rotor's symmetry).
-bool intersect_axes(const std::vector<BladeAxis>& axes, cv::Point2d& point);
+// While more than two remain, the weakest fit is dropped from `axes` if it
+// misses the others' crossing by more than `max_miss_px` (an axis fitted to
+// something beside the blade: the nacelle, a line behind it).
+bool intersect_axes(std::vector<BladeAxis>& axes, cv::Point2d& point,
+                    double max_miss_px = INFINITY);
 
 }  // namespace turbinenav

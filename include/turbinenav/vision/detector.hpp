@@ -28,7 +28,10 @@ struct DetectorParams {
   bool refine_with_axes = true;        // sub-pixel blade axes for the final hub
   double axes_max_shift_widths = 2.0;  // larger moves than this from the line estimate are refused
   double axes_tower_clearance_deg = 15.0;  // blades this close to pointing down are not fitted
-  int max_tower_candidates = 3;            // tried in order until one yields a hub
+  // An axis passing farther than this from the others' crossing is dropped (tower widths, px).
+  double axes_max_miss_widths = 0.15;
+  double axes_min_miss_px = 2.0;
+  int max_tower_candidates = 3;  // tried in order until one yields a hub
   int min_blades = 2;
   double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
   double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
@@ -52,8 +55,15 @@ enum class DetectFailure {
 constexpr int kMinFrameSide = 24;
 const char* to_string(DetectFailure failure);
 
+// Milliseconds spent in each step of the last detection (0 for steps not reached).
+struct StageTimes {
+  double edges_ms = 0.0, lines_ms = 0.0, towers_ms = 0.0, blades_ms = 0.0, hub_ms = 0.0;
+  double total_ms() const { return edges_ms + lines_ms + towers_ms + blades_ms + hub_ms; }
+};
+
 struct Detection {
   bool found = false;
+  StageTimes times;
   DetectFailure failure = DetectFailure::kNoLines;
   EdgeThresholds thresholds;
   std::vector<Segment> lines;  // every Hough segment of the frame
@@ -67,8 +77,21 @@ struct Detection {
   HubIntersections intersections;
   std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
   cv::Point2f hub{NAN, NAN};
+  cv::Rect window;      // the part of the frame searched ...
+  cv::Size window_of;   // ... and the frame's size
+  bool coarse = false;  // edges and lines found at half resolution
 
   const Tower* tower() const { return tower_index >= 0 ? &towers[tower_index] : nullptr; }
+};
+
+// What a track knows before the frame is searched.
+struct SearchHint {
+  cv::Rect window;  // search only this part of the frame (see search_window); empty = all
+  // Edges and lines at half resolution (a quarter of the pixels), for a turbine
+  // known to be large in the frame; the tower, blades and hub are still located
+  // on the full-resolution image.
+  bool coarse = false;
+  cv::Point2f hub{NAN, NAN};  // the predicted hub: a second seed for the blade axes
 };
 
 class Detector {
@@ -79,25 +102,32 @@ class Detector {
   void set_params(const DetectorParams& params) { params_ = params; }
 
   // `grey` is CV_8UC1; `roll_deg` the camera roll (positive = right side down).
-  const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0);
+  // Results are in frame coordinates whatever the hint.
+  const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0, const SearchHint& hint = {});
 
   const Detection& last() const { return result_; }
-  const cv::Mat& edges() const { return edges_; }
+  const cv::Mat& edges() const { return edges_; }  // at half resolution after a coarse search
   const EdgeDetector& edge_detector() const { return edge_detector_; }
 
  private:
-  bool try_tower(int index, cv::Size size, double roll_deg);
-  void refine_with_axes(double roll_deg);
+  void find_lines_coarse(const cv::Mat& grey);
+  void extend_top(Tower& tower, int height);
+  bool try_tower(int index, cv::Size size, double roll_deg, cv::Point2f prior);
+  void refine_with_axes(double roll_deg, cv::Point2f prior);
 
   DetectorParams params_;
   EdgeDetector edge_detector_;
   LineDetector line_detector_;
   cv::Mat edges_;
+  EdgeDetector coarse_detector_;  // the half-resolution level
+  cv::Mat coarse_input_;
+  Tower coarse_tower_;   // a tower's edges at that level
+  bool coarse_ = false;  // the last detection's edges_ are at that level
   Detection result_;
   std::vector<char> excluded_;
   std::vector<int> selected_;
   std::vector<Blade> groups_;
-  std::vector<BladeAxis> axes_;
+  std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
 };
 

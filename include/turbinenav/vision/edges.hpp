@@ -23,16 +23,22 @@ struct EdgeThresholds {
 // Owns the intermediate images so that a stream of frames allocates once.
 class EdgeDetector {
  public:
-  // `grey` is CV_8UC1. Fills `edges` (CV_8UC1, 255 = edge).
-  EdgeThresholds detect(const cv::Mat& grey, const EdgeParams& params, cv::Mat& edges);
+  // `grey` is CV_8UC1. Fills `edges` (CV_8UC1, 255 = edge, the size of `grey`).
+  // With a `window` (clipped to the frame) only that part is searched: outside
+  // it `edges` and the smoothed image are 0, and the thresholds come from the
+  // window's own gradients.
+  EdgeThresholds detect(const cv::Mat& grey, const EdgeParams& params, cv::Mat& edges,
+                        cv::Rect window = {});
+  // Only the smoothing of detect(): the smoothed image in `window` (clipped), 0 outside.
+  // Returns the window.
+  cv::Rect smooth(const cv::Mat& grey, const EdgeParams& params, cv::Rect window = {});
 
-  // Smoothed image and its Sobel derivatives (CV_16S) from the last call.
+  // Smoothed image (frame-sized) from the last call.
   const cv::Mat& smoothed() const { return smoothed_; }
-  const cv::Mat& dx() const { return dx_; }
-  const cv::Mat& dy() const { return dy_; }
 
  private:
-  cv::Mat smoothed_, dx_, dy_;
+  cv::Mat smoothed_;
+  cv::Mat dx_, dy_;  // frame-sized; the window's derivatives fill their top-left corner
 };
 
 // Median of |dx| + |dy| over a sparse grid of the frame.

@@ -20,7 +20,10 @@ struct LineParams {
 
 class LineDetector {
  public:
-  void detect(const cv::Mat& edges, const LineParams& params, std::vector<Segment>& out);
+  // Segments of the edge map (frame coordinates), searched within `window`
+  // (clipped; empty = the whole map). Lengths scale with the map's height.
+  void detect(const cv::Mat& edges, const LineParams& params, std::vector<Segment>& out,
+              cv::Rect window = {});
 
  private:
   std::vector<cv::Vec4i> raw_;

@@ -1,0 +1,124 @@
+// Searching less of the frame while tracking: the window, the half-resolution
+// level and the work image for large frames must find the same hub.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "rendered.hpp"
+#include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/vision/search_window.hpp"
+
+using namespace turbinenav;
+using turbinenav::test::easy_view;
+using turbinenav::test::render;
+
+TEST(Search, EdgesInAWindowAreTheFrameEdgesThereAndNothingElse) {
+  const auto r = render(easy_view(40.0, 15.0));
+  EdgeParams fixed;
+  fixed.auto_thresholds = false;  // the same thresholds for both
+  EdgeDetector whole, part;
+  cv::Mat all, some;
+  whole.detect(r.grey, fixed, all);
+  const cv::Rect window(100, 40, 200, 180);
+  part.detect(r.grey, fixed, some, window);
+  ASSERT_EQ(some.size(), all.size());
+  const cv::Rect inner(window.x + 3, window.y + 3, window.width - 6, window.height - 6);
+  cv::Mat outside = some.clone();
+  outside(window).setTo(0);
+  EXPECT_EQ(cv::countNonZero(outside), 0);
+  EXPECT_GT(cv::countNonZero(all(inner)), 100);
+  // OpenCV's blur of a part may round a grey level differently here and there.
+  EXPECT_LT(cv::countNonZero(all(inner) != some(inner)), 0.002 * inner.area());
+  // The smoothed image serves the sub-pixel steps: the same inside the window.
+  cv::Mat diff;
+  cv::absdiff(whole.smoothed()(window), part.smoothed()(window), diff);
+  double worst = 0.0;
+  cv::minMaxLoc(diff, nullptr, &worst);
+  EXPECT_LE(worst, 1.0);
+}
+
+TEST(Search, WindowHoldsTheHubTheBladesRootsAndTheTowerToTheBottom) {
+  const auto r = render(easy_view(60.0, 10.0));
+  Detector detector;
+  const Detection& d = detector.detect(r.grey);
+  ASSERT_TRUE(d.found);
+  const cv::Point2f hub = d.hub + cv::Point2f(4.f, -3.f);  // the track predicts a small move
+  const cv::Rect w = search_window(d, hub, 1.0, r.grey.size(), LineParams{}, SearchWindowParams{});
+  ASSERT_GT(w.area(), 0);
+  EXPECT_LT(w.area(), 0.7 * r.grey.size().area());
+  EXPECT_TRUE(w.contains(cv::Point(hub.x - d.search_radius, hub.y - d.search_radius)));
+  EXPECT_TRUE(w.contains(cv::Point(hub.x + d.search_radius, hub.y + d.search_radius)));
+  EXPECT_EQ(w.br().y, r.grey.rows);  // down to the bottom row
+  const int y = r.grey.rows - 1;
+  EXPECT_TRUE(w.contains(cv::Point(static_cast<int>(r.truth.tower_left_x[y]) - 1, y)));
+  EXPECT_TRUE(w.contains(cv::Point(static_cast<int>(r.truth.tower_right_x[y]) + 1, y)));
+
+  // Nothing to go on: the whole frame.
+  Detection none;
+  EXPECT_EQ(search_window(none, hub, 1.0, r.grey.size(), LineParams{}, SearchWindowParams{}).area(),
+            0);
+}
+
+TEST(Search, HalfResolutionWithAPredictedHubFindsTheSameHub) {
+  const auto r = render(easy_view(45.0, 10.0, 20.0));
+  Detector fine, coarse;
+  const Detection& f = fine.detect(r.grey);
+  ASSERT_TRUE(f.found);
+  SearchHint hint;
+  hint.coarse = true;
+  hint.hub = f.hub + cv::Point2f(1.5f, -1.0f);
+  const Detection& c = coarse.detect(r.grey, 0.0, hint);
+  ASSERT_TRUE(c.found);
+  EXPECT_TRUE(c.coarse);
+  EXPECT_GE(c.axes.size(), 2u);
+  EXPECT_LT(std::hypot(c.hub.x - r.truth.hub_px.x(), c.hub.y - r.truth.hub_px.y()), 1.0);
+}
+
+TEST(Search, ATrackedApproachIsSearchedInWindowsWithTheSameAccuracy) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const std::vector<SceneSpec> approach = approach_sequence(k, 90, 5);
+  NavigatorParams p;
+  p.turbine = approach.front().turbine.data_sheet();
+  Navigator navigator(p);
+  std::vector<double> errors;
+  int windowed = 0, full = 0;
+  for (size_t i = 0; i < approach.size(); ++i) {
+    const auto r = render(approach[i]);
+    const NavFrame& f = navigator.process(r.grey, i / 30.0, approach[i].pose.roll_deg,
+                                          approach[i].pose.pitch_deg, k);
+    const Detection& d = navigator.detection();
+    (d.window.area() < r.grey.size().area() ? windowed : full) += 1;
+    if (f.detected) errors.push_back((f.hub_measured - r.truth.hub_px).norm());
+  }
+  std::sort(errors.begin(), errors.end());
+  ASSERT_GT(errors.size(), 80u);
+  EXPECT_LT(errors[errors.size() / 2], 2.0);
+  // Windows most of the time, and the whole frame now and then.
+  EXPECT_GT(windowed, 60);
+  EXPECT_GE(full, 90 / p.full_search_every);
+}
+
+TEST(Search, LargeFramesAreSearchedDownscaledAndReportedInTheirOwnPixels) {
+  SceneSpec spec = easy_view(45.0, 10.0, 20.0);
+  spec.intrinsics = Intrinsics::from_hfov(1920, 1080, 60.0);
+  const auto r = render(spec);
+  NavigatorParams p;
+  p.turbine = spec.turbine.data_sheet();
+  Navigator navigator(p);
+  const NavFrame& f = navigator.process(r.grey, 0.0, 0.0, 0.0, spec.intrinsics);
+  EXPECT_EQ(navigator.work_scale().factor, 3);
+  ASSERT_TRUE(f.detected);
+  EXPECT_LT((f.hub_measured - r.truth.hub_px).norm(), 3.0);
+  // The same range as the frame at 640x360 gives.
+  SceneSpec small = spec;
+  small.intrinsics = Intrinsics::from_hfov(640, 360, 60.0);
+  const auto s = render(small);
+  Navigator direct(p);
+  const NavFrame& g = direct.process(s.grey, 0.0, 0.0, 0.0, small.intrinsics);
+  EXPECT_EQ(direct.work_scale().factor, 1);
+  ASSERT_TRUE(std::isfinite(g.distance_m));
+  EXPECT_NEAR(f.distance_m, g.distance_m, 0.03 * g.distance_m);
+  EXPECT_NEAR(f.tower_width_px, 3.0 * g.tower_width_px, 0.03 * f.tower_width_px);
+}
