@@ -16,7 +16,7 @@ read_meta = executable('turbinenav-read-meta', 'read_meta.c', dependencies : [me
 test('examples', find_program('test_examples.sh'),
   args : [read_meta.full_path(), meson.current_source_dir() / 'pipelines',
     meson.current_build_dir() / 'examples-out'],
-  depends : [read_meta, gst_plugin], env : gst_test_env, suite : 'gst', timeout : 300,
+  depends : [read_meta, gst_plugin], env : gst_script_env, suite : 'gst', timeout : 300,
   is_parallel : false)
 
 # The main job: the closed-loop flight through the elements.

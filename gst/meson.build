@@ -56,3 +56,25 @@ gst_plugin = shared_module('gstturbinenav',
 gst_test_env = environment()
 gst_test_env.set('GST_PLUGIN_PATH', meson.current_build_dir())
 gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
+# Scripts run GStreamer's own tools, which are not built with the sanitizers.
+gst_script_env = environment()
+gst_script_env.set('GST_PLUGIN_PATH', meson.current_build_dir())
+gst_script_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
+if get_option('b_sanitize') != 'none'
+  # A sanitized plugin loads only where the sanitizer runtime came first: the
+  # registry is scanned in the test's own process, not GStreamer's helper, and
+  # GStreamer's tools get the runtime preloaded (their own leaks are not ours).
+  gst_test_env.set('GST_REGISTRY_FORK', 'no')
+  gst_script_env.set('GST_REGISTRY_FORK', 'no')
+  cc = meson.get_compiler('c')
+  runtimes = []
+  foreach lib : get_option('b_sanitize').split(',')
+    lib_name = {'address' : 'libasan.so', 'undefined' : 'libubsan.so'}.get(lib, '')
+    if lib_name != ''
+      runtimes += run_command(cc.cmd_array() + ['-print-file-name=' + lib_name],
+        check : true).stdout().strip()
+    endif
+  endforeach
+  gst_script_env.set('LD_PRELOAD', ':'.join(runtimes))
+  gst_script_env.set('ASAN_OPTIONS', 'detect_leaks=0')
+endif

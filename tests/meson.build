@@ -58,6 +58,7 @@ foreach var, value : {
     'TURBINENAV_MAVLINK_SCRIPTS' : meson.current_source_dir() / 'mavlink',
     'NODE_PATH' : meson.project_build_root() / 'node' / 'node_modules'}
   gst_test_env.set(var, value)
+  gst_script_env.set(var, value)
 endforeach
 
 # The elements, in GstHarness and in real pipelines (the plugin from the build tree).
@@ -83,7 +84,8 @@ endforeach
 test('install', find_program('install/test_install.sh'),
   args : [meson.project_build_root(), meson.project_source_root(),
     meson.project_build_root() / 'install-stage'],
-  depends : [gst_plugin, meta_lib], suite : 'gst', timeout : 300, is_parallel : false)
+  depends : [gst_plugin, meta_lib], env : gst_script_env, suite : 'gst', timeout : 300,
+  is_parallel : false)
 
 if get_option('benchmarks')
   executable('bench-element', 'bench/bench_element.cpp',
@@ -97,5 +99,15 @@ test('node-mavlink', executable('test-node-mavlink', 'mavlink/test_node_mavlink.
 # The closed loop through the elements, in real time (three flights one after the other, 3-6 min).
 test('pipeline-flights', find_program('sim/test_pipeline_flights.sh'),
   args : [flight.full_path(), meson.current_build_dir() / 'pipeline-flights'],
-  depends : [flight, gst_plugin], env : gst_test_env, suite : 'sim', timeout : 900,
+  depends : [flight, gst_plugin], env : gst_script_env, suite : 'sim', timeout : 900,
   is_parallel : false, verbose : true)
+
+# memcheck over both elements in a pipeline (not under the sanitizers: they and valgrind exclude
+# each other).
+valgrind = find_program('valgrind', required : false)
+if valgrind.found() and get_option('b_sanitize') == 'none'
+  test('memcheck', find_program('valgrind/test_memcheck.sh'),
+    args : [meson.current_build_dir() / 'memcheck', meson.current_source_dir() / 'valgrind' / 'gst.supp'],
+    depends : [gst_plugin], env : gst_script_env, suite : 'memcheck', timeout : 600,
+    is_parallel : false)
+endif

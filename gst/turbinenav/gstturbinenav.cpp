@@ -96,6 +96,7 @@ struct NavState {
   Task posted_task = Task::kSearch;
   bool posted_detected = false, posted_tracking = false;
   bool warned_stale_attitude = false;
+  bool frame_writable = true;  // this frame was mapped for writing: the overlay may draw
 };
 
 GstTurbineNavTask meta_task(Task t) {
@@ -398,7 +399,7 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
       GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch);
   const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera);
 
-  if (st.active.overlay) {
+  if (st.active.overlay && st.frame_writable) {
     std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
     std::size_t strides[3] = {0, 0, 0};
     for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(frame) && i < 3; i++) {
@@ -436,6 +437,33 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
     }
   }
   return GST_FLOW_OK;
+}
+
+/* Without the overlay the element only reads the pixels: mapping them for
+ * writing, as GstVideoFilter does, would copy every frame a tee shares. The
+ * buffer itself is writable here (in place), so the meta can still be added. */
+static GstFlowReturn gst_turbine_nav_transform_ip(GstBaseTransform* trans, GstBuffer* buf) {
+  GstTurbineNav* self = GST_TURBINE_NAV(trans);
+  GstVideoFilter* filter = GST_VIDEO_FILTER(trans);
+  GST_OBJECT_LOCK(self);
+  const bool overlay = self->state->settings.overlay;
+  GST_OBJECT_UNLOCK(self);
+  self->state->frame_writable = overlay;
+  if (overlay) return GST_BASE_TRANSFORM_CLASS(parent_class)->transform_ip(trans, buf);
+  if (!filter->negotiated) {
+    GST_ELEMENT_ERROR(self, CORE, NOT_IMPLEMENTED, ("No video format was negotiated."), (NULL));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  GstVideoFrame frame;
+  // No reference of the frame's own: the meta needs the buffer writable.
+  const auto flags = static_cast<GstMapFlags>(GST_MAP_READ | GST_VIDEO_FRAME_MAP_FLAG_NO_REF);
+  if (!gst_video_frame_map(&frame, &filter->in_info, buf, flags)) {
+    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Could not read the video frame."), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  const GstFlowReturn ret = gst_turbine_nav_transform_frame_ip(filter, &frame);
+  gst_video_frame_unmap(&frame);
+  return ret;
 }
 
 static gboolean gst_turbine_nav_set_info(GstVideoFilter* filter, GstCaps* incaps,
@@ -554,6 +582,7 @@ static void gst_turbine_nav_class_init(GstTurbineNavClass* klass) {
   trans_class->src_event = GST_DEBUG_FUNCPTR(gst_turbine_nav_src_event);
   filter_class->set_info = GST_DEBUG_FUNCPTR(gst_turbine_nav_set_info);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR(gst_turbine_nav_transform_frame_ip);
+  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_turbine_nav_transform_ip);
 
   gst_type_mark_as_plugin_api(GST_TYPE_TURBINE_NAV_UPDATES, static_cast<GstPluginAPIFlags>(0));
 }

@@ -411,3 +411,25 @@ TEST(TurbineNavElement, UnwritableTelemetryLocationIsAClearError) {
   gst_element_set_state(p, GST_STATE_NULL);
   gst_object_unref(p);
 }
+
+// A frame another branch still holds (a tee) must not be copied when the
+// element only reads it; with the overlay it is drawn on a copy of its own.
+TEST(TurbineNavElement, SharedFramesAreReadInPlaceAndCopiedOnlyToDrawOn) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  for (const bool overlay : {false, true}) {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_I420, 480, 270));
+    g_object_set(harness.element(), "overlay", overlay, nullptr);
+    GstBuffer* in = buffer_from_bgr(r.bgr, GST_VIDEO_FORMAT_I420, 0);
+    GstMemory* pixels = gst_buffer_peek_memory(in, 0);
+    const std::string before = buffer_bytes(in);
+    gst_buffer_ref(in);  // the other branch's reference
+    ASSERT_EQ(gst_harness_push(harness.h, in), GST_FLOW_OK);
+    GstBuffer* out = gst_harness_pull(harness.h);
+    ASSERT_NE(gst_buffer_get_turbine_nav_meta(out), nullptr);
+    EXPECT_EQ(gst_buffer_peek_memory(out, 0) == pixels, !overlay) << "overlay " << overlay;
+    EXPECT_EQ(buffer_bytes(in), before);  // the other branch sees the camera's pixels
+    EXPECT_EQ(buffer_bytes(out) != before, overlay);
+    gst_buffer_unref(out);
+    gst_buffer_unref(in);
+  }
+}

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <thread>
 
@@ -27,7 +28,10 @@ struct Flight {
 }  // namespace
 
 TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
-  constexpr int kRuns = 12;
+  // Fewer in the sanitizers' run (TURBINENAV_CLOSED_LOOP_RUNS), which is 3x slower: the same
+  // starts, the first of them.
+  const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
+  const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 12) : 12;
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
