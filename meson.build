@@ -16,6 +16,15 @@ glib_dep = dependency('glib-2.0')
 
 public_inc = include_directories('include')
 
+# libFuzzer targets (tests/fuzz) need clang; everything is built with its
+# coverage instrumentation so that the fuzzers see into the core and the plugin.
+if get_option('fuzzers')
+  if meson.get_compiler('cpp').get_id() != 'clang'
+    error('-Dfuzzers=true needs clang: CC=clang CXX=clang++ meson setup ...')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : ['c', 'cpp'])
+endif
+
 subdir('src')
 subdir('gst')
 
@@ -23,4 +32,7 @@ subdir('examples')
 
 if get_option('tests')
   subdir('tests')
+endif
+if get_option('fuzzers')
+  subdir('tests/fuzz')
 endif

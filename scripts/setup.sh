@@ -14,6 +14,8 @@ packages=(
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   # plots of closed-loop runs
   python3-matplotlib
+  # memcheck, and the fuzzers (clang's libFuzzer)
+  valgrind clang
 )
 
 missing=()

@@ -6,6 +6,7 @@ core_sources = files(
   'scene/noise_texture.cpp',
   'scene/renderer.cpp',
   'scene/scenario.cpp',
+  'scene/structures_mesh.cpp',
   'scene/scene.cpp',
   'scene/truth_csv.cpp',
   'scene/turbine_mesh.cpp',

@@ -33,6 +33,9 @@ endforeach
 # Over hundreds of rendered frames; prints its figures.
 accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
 test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true)
+test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
+    dependencies : [support_dep]),
+  suite : 'accuracy', timeout : 900, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances.
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',

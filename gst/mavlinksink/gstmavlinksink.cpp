@@ -174,7 +174,7 @@ static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now
       break;
     case SessionEvent::Kind::kAutopilotLost:
       GST_ELEMENT_WARNING(self, RESOURCE, READ, ("Lost the autopilot's heartbeat."),
-                          ("no HEARTBEAT for %.1f s: commanding nothing", heartbeat_timeout_s));
+                          ("no HEARTBEAT for %.1f s: sending holds only", heartbeat_timeout_s));
       post_link_message(self, "lost", nullptr);
       break;
     case SessionEvent::Kind::kModeChanged:

@@ -84,6 +84,13 @@ SetpointKind AutopilotSession::tick(double now_s, std::vector<std::uint8_t>& out
   const double period = 1.0 / std::max(0.1, params_.rate_hz);
   // Keep the cadence, but never burst to catch up after a stall.
   next_setpoint_s_ = std::max(next_setpoint_s_ + period, now_s + 0.5 * period);
+  // Heard once, then silent: the link may still carry what we send, but nothing
+  // says what the UAV is doing: only holds (ignored outside GUIDED).
+  const bool lost = last_heartbeat_s_ >= 0.0 && !autopilot_alive(now_s);
+  if (lost) {
+    encode_setpoint(nullptr, now_s, out);
+    return SetpointKind::kHold;
+  }
   // Not GUIDED and armed: the pilot has the UAV; say nothing that could move it.
   if (params_.require_guided && !guided_and_armed(now_s)) return SetpointKind::kNone;
   const bool fresh = command_.time_s >= 0.0 && now_s - command_.time_s <= params_.command_timeout_s;

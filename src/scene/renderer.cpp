@@ -9,6 +9,7 @@
 #include "background.hpp"
 #include "lighting.hpp"
 #include "noise_texture.hpp"
+#include "structures_mesh.hpp"
 #include "turbine_mesh.hpp"
 #include "uav_parts.hpp"
 
@@ -111,6 +112,8 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
   for (const TurbineSpec& other : spec.world.other_turbines)
     scene::append_turbine(other, eye, light, spec.world.haze_distance, scene::Detail::kDistant,
                           m.polys);
+  for (const StructureSpec& structure : spec.world.structures)
+    scene::append_structure(structure, eye, light, spec.world.haze_distance, m.polys);
   std::sort(m.polys.begin(), m.polys.end(),
             [](const Polygon3& a, const Polygon3& b) { return a.depth > b.depth; });
 

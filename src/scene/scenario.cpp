@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "turbinenav/angles.hpp"
+
 namespace turbinenav {
 
 namespace {
@@ -137,6 +139,45 @@ SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_
   spec.pose.pitch_deg = uniform(rng, -12.0, 12.0);
   spec.pose.roll_deg = uniform(rng, -3.0, 3.0);
   if (uav_parts) spec.uav = random_uav_parts(rng);
+  return spec;
+}
+
+SceneSpec random_structures_view(std::mt19937_64& rng, const Intrinsics& k) {
+  SceneSpec spec;
+  spec.intrinsics = k;
+  spec.turbine_present = false;
+  randomise_world(rng, spec);
+  spec.pose.position = Eigen::Vector3d(0.0, 0.0, uniform(rng, 8.0, 60.0));
+  spec.pose.heading_deg = uniform(rng, 0.0, 360.0);
+  spec.pose.roll_deg = uniform(rng, -3.0, 3.0);
+  const int count = std::uniform_int_distribution<int>(1, 5)(rng);
+  const double half_fov = 0.5 * k.hfov_deg();
+  double highest = 0.0;
+  for (int i = 0; i < count; ++i) {
+    StructureSpec s;
+    s.kind = static_cast<StructureSpec::Kind>(std::uniform_int_distribution<int>(0, 2)(rng));
+    const double distance = uniform(rng, 30.0, 250.0);
+    const double bearing = deg2rad(spec.pose.heading_deg + uniform(rng, -half_fov, half_fov));
+    s.base = distance * Eigen::Vector2d(std::sin(bearing), std::cos(bearing));
+    s.heading_deg = uniform(rng, 0.0, 360.0);
+    s.albedo = uniform(rng, 0.2, 0.85);
+    switch (s.kind) {
+      case StructureSpec::Kind::kBuilding:
+        s.width = uniform(rng, 10.0, 60.0), s.depth = uniform(rng, 8.0, 30.0);
+        s.height = uniform(rng, 8.0, 60.0);
+        break;
+      case StructureSpec::Kind::kMast:
+        s.width = uniform(rng, 8.0, 20.0), s.height = uniform(rng, 30.0, 150.0);
+        break;
+      case StructureSpec::Kind::kPylon:
+        s.width = uniform(rng, 6.0, 12.0), s.height = uniform(rng, 25.0, 60.0);
+        break;
+    }
+    highest = std::max(highest, rad2deg(std::atan2(s.height - spec.pose.position.z(), distance)));
+    spec.world.structures.push_back(s);
+  }
+  // Looking at them as a UAV searching for a turbine would: tops in view, the ground below.
+  spec.pose.pitch_deg = std::clamp(highest - uniform(rng, 0.0, 15.0), -15.0, 20.0);
   return spec;
 }
 

@@ -34,6 +34,10 @@ const char* to_string(DetectFailure failure) {
       return "too-few-blades";
     case DetectFailure::kBladesInconsistent:
       return "blades-inconsistent";
+    case DetectFailure::kNoUpperBlade:
+      return "no-upper-blade";
+    case DetectFailure::kBladesWithoutChord:
+      return "blades-without-chord";
     case DetectFailure::kNoHub:
       return "no-hub";
   }
@@ -184,12 +188,33 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
     r.failure = DetectFailure::kTooFewBlades;
     return false;
   }
+  const double up = wrap_deg(-roll_deg);
+  double nearest_up = 180.0;
+  for (const Blade& b : r.blades)
+    nearest_up = std::min(nearest_up, angle_between_deg(b.angle_deg, up));
+  if (nearest_up > params_.max_upper_blade_deg) {
+    r.failure = DetectFailure::kNoUpperBlade;
+    return false;
+  }
   const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
                               r.intersections, r.hub);
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, prior);
   r.times.hub_ms += lap_ms(clock);
-  if (!hub) r.failure = DetectFailure::kNoHub;
-  return hub;
+  if (!hub) {
+    r.failure = DetectFailure::kNoHub;
+    return false;
+  }
+  if (r.axes.size() >= 2) {
+    double chord = 0.0;
+    for (const BladeAxis& a : r.axes)
+      chord += a.chord_px;
+    if (chord / r.axes.size() < params_.min_chord_widths * r.scale_px) {
+      r.failure = DetectFailure::kBladesWithoutChord;
+      r.axes.clear();
+      return false;
+    }
+  }
+  return true;
 }
 
 void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {

@@ -37,7 +37,7 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   AccuracyTable table;
   Detector detector;
   double detect_ms = 0.0;
-  int frames = 0;
+  int frames = 0, within_5px = 0, found = 0;
   while (frames < 240) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
@@ -46,14 +46,23 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
     const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
     detect_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    table.add(conditions(spec, r.truth), hub_error(d, r.truth));
+    const double error = hub_error(d, r.truth);
+    table.add(conditions(spec, r.truth), error);
+    found += d.found;
+    within_5px += error < 5.0;
     ++frames;
   }
   table.print();
+  std::printf("hub within 5 px on %d of %d frames; %d detections farther off\n", within_5px, frames,
+              found - within_5px);
   std::printf("mean detection time %.2f ms per frame (unoptimised build gives more)\n",
               detect_ms / frames);
   const auto all = table.row("all");
-  EXPECT_GE(all.rate(), 0.90);
+  // The rotor checks (a blade near up, blades with a chord) refuse wrong hubs, not right ones:
+  // 148 within 5 px and 59 farther off today, 147 and 70 without them.
+  EXPECT_GE(all.rate(), 0.85);
+  EXPECT_GE(within_5px, 145);
+  EXPECT_LE(found - within_5px, 62);
   EXPECT_LE(all.median, 3.0);
 }
 

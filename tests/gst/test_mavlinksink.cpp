@@ -2,10 +2,13 @@
 // node-mavlink read what it sends (rates, frame, type_mask, values,
 // signatures); holds when vision goes stale, at EOS, without GUIDED; the
 // device vanishing and returning; a device that never reads; attitude upstream.
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <gst/app/gstappsrc.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <pty.h>
+#include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -67,6 +70,7 @@ class PtyAutopilot {
     armed_ = armed;
   }
   void set_reading(bool reading) { reading_ = reading; }
+  void set_heartbeats(bool on) { heartbeats_ = on; }
   void send_attitude(float roll, float pitch) {
     Attitude a;
     a.roll = roll;
@@ -119,7 +123,7 @@ class PtyAutopilot {
     while (!stop_) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (master_ >= 0 && now_s() >= next_heartbeat) {
+        if (master_ >= 0 && heartbeats_ && now_s() >= next_heartbeat) {
           Heartbeat hb;
           hb.type = kTypeQuadrotor;
           hb.autopilot = kAutopilotArdupilot;
@@ -154,7 +158,7 @@ class PtyAutopilot {
   std::vector<Received> received_;
   std::vector<std::uint8_t> raw_;
   std::atomic<std::uint32_t> mode_{kCopterModeGuided};
-  std::atomic<bool> armed_{true}, reading_{true}, stop_{false};
+  std::atomic<bool> armed_{true}, reading_{true}, heartbeats_{true}, stop_{false};
   std::mutex mutex_;
   std::thread thread_;
 };
@@ -515,4 +519,86 @@ TEST(MavlinkSink, MissingDeviceIsAnErrorUnlessReconnectIsAsked) {
   PtyAutopilot ap(dev);  // appears later
   p.stream(3.5);
   EXPECT_GE(setpoints(ap.received()).size(), 5u);
+}
+
+TEST(MavlinkSink, LostAutopilotHeartbeatBecomesHoldsAndAWarning) {
+  const std::string dev = link_path("ap-lost");
+  PtyAutopilot ap(dev);
+  SinkPipeline p("device=" + dev + " require-guided=true heartbeat-timeout=1.5");
+  ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
+  p.stream(2.5);
+  ASSERT_FALSE(setpoints(ap.received()).empty());
+  EXPECT_EQ(setpoints(ap.received()).back().vx, 1.0f);  // GUIDED, armed, fresh vision: motion
+  ap.set_heartbeats(false);
+  const double silent = now_s();  // the last heartbeat was at most 1 s before
+  p.stream(4.0);                  // vision keeps asking for motion all along
+  std::vector<double> times;
+  const auto sp = setpoints(ap.received(), &times);
+  double last_motion = 0.0;
+  int holds_after = 0;
+  for (size_t i = 0; i < sp.size(); ++i) {
+    if (times[i] < silent) continue;
+    if (sp[i].vx != 0.0f) last_motion = times[i];
+    if (times[i] > silent + 2.0) {
+      EXPECT_EQ(sp[i].vx, 0.0f);
+      EXPECT_EQ(sp[i].yaw_rate, 0.0f);
+      ++holds_after;
+    }
+  }
+  // Motion ends within the heartbeat timeout (+ a set-point period and scheduling slack) ...
+  EXPECT_LT(last_motion, silent + 1.5 + 0.1 + 0.25);
+  // ... and holds go on at the rate (10 Hz for the last 2 s).
+  EXPECT_GE(holds_after, 15);
+  auto msgs = p.messages();
+  EXPECT_TRUE(has_message(msgs, GST_MESSAGE_WARNING, "Lost the autopilot's heartbeat"));
+  unref_all(msgs);
+}
+
+TEST(MavlinkSink, AbsentUdpPeerNeverBlocksAndGetsTheStreamWhenItAppears) {
+  // A port nobody listens on (yet).
+  const int probe = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(probe, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  close(probe);
+
+  SinkPipeline p("device=udp://127.0.0.1:" + std::to_string(port) + " require-guided=false");
+  ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
+  const double start = now_s();
+  for (int i = 0; i < 60; ++i)
+    p.push();  // as fast as it takes them: nothing waits for the absent peer
+  EXPECT_LT(now_s() - start, 1.0);
+  p.stream(1.0);
+  auto msgs = p.messages();
+  for (GstMessage* m : msgs)
+    EXPECT_NE(GST_MESSAGE_TYPE(m), GST_MESSAGE_ERROR);
+  unref_all(msgs);
+
+  // The ground station appears on that port: it gets heartbeats and set-points.
+  const int gcs = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_EQ(bind(gcs, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  timeval tv{0, 100000};
+  setsockopt(gcs, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  Parser parser;
+  std::vector<Frame> frames;
+  std::thread pusher([&p] { p.stream(2.0); });
+  const double until = now_s() + 2.0;
+  std::uint8_t buf[2048];
+  while (now_s() < until) {
+    const ssize_t n = recv(gcs, buf, sizeof buf, 0);
+    if (n > 0) parser.feed(buf, static_cast<std::size_t>(n), frames);
+  }
+  pusher.join();
+  close(gcs);
+  int heartbeats = 0, sps = 0;
+  for (const Frame& f : frames) {
+    heartbeats += f.msgid == Heartbeat::kId;
+    sps += f.msgid == SetPositionTargetLocalNed::kId;
+  }
+  EXPECT_GE(heartbeats, 1);
+  EXPECT_GE(sps, 15);
 }

@@ -174,7 +174,7 @@ TEST(AutopilotSession, CommandsAreClampedToTheLimits) {
   EXPECT_NEAR(sp.yaw_rate, -5.0 * kPi / 180.0, 1e-6);
 }
 
-TEST(AutopilotSession, LostHeartbeatStopsCommandsAndIsReported) {
+TEST(AutopilotSession, LostHeartbeatTurnsCommandsIntoHoldsAndIsReported) {
   AutopilotSession s({});
   Autopilot ap;
   for (double t = 0; t < 3.0; t += 0.1) {
@@ -193,8 +193,16 @@ TEST(AutopilotSession, LostHeartbeatStopsCommandsAndIsReported) {
   events = s.take_events();
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, SessionEvent::Kind::kAutopilotLost);
-  // Heard last at t = 2; lost after 3 s: set-points stop by t = 5.1.
-  EXPECT_LE(ap.setpoints().size(), 22u);
+  // Heard last at t = 2; lost after 3 s: motion stops by t = 5.1, holds follow at the rate.
+  const auto sp = ap.setpoints();
+  ASSERT_GE(sp.size(), 45u);
+  int motion = 0;
+  for (const auto& p : sp)
+    motion += p.vx != 0.0f;
+  EXPECT_GE(motion, 18);
+  EXPECT_LE(motion, 22);  // 3.0 .. 5.0 s at 10 Hz, and one period of slack
+  EXPECT_EQ(sp.back().vx, 0.0f);
+  EXPECT_EQ(sp.back().yaw_rate, 0.0f);
 }
 
 TEST(AutopilotSession, AttitudeTextsAndAcksBecomeEvents) {

@@ -9,6 +9,8 @@
 //     timeout) with a tracked target; otherwise it is a hold (zero velocity);
 //   - with require_guided, nothing is commanded unless the autopilot's last
 //     heartbeat (within the heartbeat timeout) says GUIDED and armed;
+//   - an autopilot heard once and then silent for the heartbeat timeout gets
+//     holds only, whatever the vision says, until it is heard again;
 //   - every command is clamped to the maximum speeds and yaw rate.
 #pragma once
 

@@ -41,6 +41,10 @@ SceneSpec random_view(std::mt19937_64& rng, const Intrinsics& k, const ViewRange
 // Sky and terrain only (and, if asked, parts of the UAV): no turbine anywhere.
 SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_parts);
 
+// Buildings, guyed masts and power-line pylons in front of the camera, and no
+// turbine: straight lines, verticals reaching the ground, wires converging.
+SceneSpec random_structures_view(std::mt19937_64& rng, const Intrinsics& k);
+
 // The demo: a UAV closing in from 70 m and 35° off the axis to 30 m on it.
 std::vector<SceneSpec> approach_sequence(const Intrinsics& k, int frames, std::uint64_t seed);
 

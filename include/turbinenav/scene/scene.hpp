@@ -50,6 +50,18 @@ const char* to_string(Sky sky);
 
 enum class Terrain { kFlat, kHills, kSea };
 
+// Man-made things full of straight lines that are not turbines: what
+// recognition must not take for one.
+struct StructureSpec {
+  enum class Kind { kBuilding, kMast, kPylon };
+  Kind kind = Kind::kBuilding;
+  Eigen::Vector2d base = Eigen::Vector2d::Zero();  // ground position, m (x east, y north)
+  double heading_deg = 0.0;                        // of its long side / cross arms
+  double width = 20.0, depth = 12.0;               // m: a building's footprint, a pylon's base
+  double height = 15.0;                            // m
+  double albedo = 0.5;
+};
+
 struct WorldSpec {
   Sky sky = Sky::kClear;
   Terrain terrain = Terrain::kHills;
@@ -57,8 +69,9 @@ struct WorldSpec {
   double sun_elevation_deg = 35.0;
   double cloud_cover = 0.4;                 // 0..1, for kCloudy
   std::vector<TurbineSpec> other_turbines;  // drawn like the main one, hazed by distance
-  double haze_distance = 2500.0;            // m for 63 % fade to the horizon colour
-  std::uint64_t texture_seed = 7;           // clouds, terrain
+  std::vector<StructureSpec> structures;
+  double haze_distance = 2500.0;   // m for 63 % fade to the horizon colour
+  std::uint64_t texture_seed = 7;  // clouds, terrain
 };
 
 struct UavParts {

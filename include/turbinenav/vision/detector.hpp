@@ -32,6 +32,12 @@ struct DetectorParams {
   double axes_max_miss_widths = 0.15;
   double axes_min_miss_px = 2.0;
   int max_tower_candidates = 3;  // tried in order until one yields a hub
+  // A three-bladed rotor always has a blade within 60 degrees of up: one of the
+  // blades found must be this close (guy wires, cables and braces hang down).
+  double max_upper_blade_deg = 80.0;
+  // Blades are bodies as wide as the tower near the hub, not lines: blade axes
+  // whose mean chord is under this many tower widths are wires or edges.
+  double min_chord_widths = 0.5;
   int min_blades = 2;
   double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
   double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
@@ -48,6 +54,8 @@ enum class DetectFailure {
   kNoTower,
   kTooFewBlades,
   kBladesInconsistent,
+  kNoUpperBlade,
+  kBladesWithoutChord,
   kNoHub
 };
 
