@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-asan/): any invalid access, leak or undefined behaviour fails the test
-# it happens in. The in-process closed loop flies its first 3 starts (the
-# sanitizers make it 3x slower); the real-time pipeline flights are left out
-# (their timing, not their code, is what slows). Run scripts/setup.sh first.
+# it happens in. The in-process closed loop flies only its first start (under
+# the sanitizers a flight costs 5x its time); the real-time pipeline flights are
+# left out (their timing, not their code, is what slows). Run scripts/setup.sh first.
+#   scripts/sanitize.sh [TEST ...]   (default: all of them but the pipeline flights)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -f build-asan/build.ninja ]; then
@@ -15,13 +16,17 @@ scripts/test-deps.sh build-asan
 export ASAN_OPTIONS=detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan-suite.supp:print_suppressions=0
-export TURBINENAV_CLOSED_LOOP_RUNS=3
+export TURBINENAV_CLOSED_LOOP_RUNS=1
 rm -f build-asan/gst-test-registry.bin
 status=0
-tests=$(meson test -C build-asan --no-rebuild --list 2>/dev/null | grep '^turbinenav:' |
-  grep -v 'pipeline-flights' | sed 's|^turbinenav:[a-z]* / ||')
+if (($# > 0)); then
+  tests="$*"
+else
+  tests=$(meson test -C build-asan --no-rebuild --list 2>/dev/null | grep '^turbinenav:' |
+    grep -v 'pipeline-flights' | sed 's|^turbinenav:[a-z]* / ||')
+fi
 # shellcheck disable=SC2086  # one word per test name
-meson test -C build-asan --print-errorlogs --num-processes 2 "$@" $tests \
+meson test -C build-asan --print-errorlogs --num-processes 2 $tests \
   | tee build-asan/meson-test.out || status=$?
 ok=$(awk '/^Ok:/ {print $2}' build-asan/meson-test.out)
 fail=$(awk '/^Fail:/ {print $2}' build-asan/meson-test.out)

@@ -6,9 +6,11 @@
 // different random scene). Not a test: run it by hand (see README).
 //
 //   taskset -c 1 build/tests/bench-element [frames-per-regime]
+//   build/tests/bench-element --soak FRAMES   (memory over a long steady stream)
 #include <gst/app/gstappsrc.h>
 #include <gst/gst.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -110,10 +112,63 @@ long peak_rss_kib() {
   return u.ru_maxrss;
 }
 
+long current_rss_kib() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// `frames` buffers of a steady approach (played forth and back) through
+// turbinenav with the overlay into fakesink; the resident memory after the
+// first thousand and at the end.
+int soak(long frames) {
+  const int w = 480, h = 270;
+  const std::vector<GstBuffer*> clip = make_frames(w, h, true, 120);
+  GstElement* pipeline = gst_parse_launch(
+      "appsrc name=src format=time ! turbinenav overlay=true ! fakesink sync=false", nullptr);
+  GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+  GstCaps* caps = gst_caps_from_string(test::caps_string(GST_VIDEO_FORMAT_I420, w, h, 30).c_str());
+  g_object_set(src, "caps", caps, "block", TRUE, "max-buffers", 4, nullptr);
+  gst_caps_unref(caps);
+  gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  long after_warmup = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = 0; i < frames; ++i) {
+    const long n = static_cast<long>(clip.size());
+    const long k = i % (2 * n - 2);
+    GstBuffer* buf = gst_buffer_copy_deep(clip[k < n ? k : 2 * n - 2 - k]);
+    GST_BUFFER_PTS(buf) = i * (GST_SECOND / 30);
+    GST_BUFFER_DURATION(buf) = GST_SECOND / 30;
+    gst_app_src_push_buffer(GST_APP_SRC(src), buf);
+    if (i == 1000) after_warmup = current_rss_kib();
+  }
+  gst_app_src_end_of_stream(GST_APP_SRC(src));
+  GstBus* bus = gst_element_get_bus(pipeline);
+  gst_message_unref(gst_bus_timed_pop_filtered(
+      bus, GST_CLOCK_TIME_NONE, static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR)));
+  const long at_end = current_rss_kib();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  gst_object_unref(bus);
+  gst_element_set_state(pipeline, GST_STATE_NULL);
+  gst_object_unref(src);
+  gst_object_unref(pipeline);
+  for (GstBuffer* b : clip)
+    gst_buffer_unref(b);
+  std::printf(
+      "soak: %ld frames 480x270 with overlay in %.0f s; resident %.1f MiB after 1000 "
+      "frames, %.1f MiB at the end (%+.1f MiB)\n",
+      frames, s, after_warmup / 1024.0, at_end / 1024.0, (at_end - after_warmup) / 1024.0);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gst_init(&argc, &argv);
+  if (argc > 2 && std::string(argv[1]) == "--soak") return soak(std::atol(argv[2]));
   const int count = argc > 1 ? std::max(10, std::atoi(argv[1])) : 60;
   std::printf("%-10s %-8s %9s %9s %9s %9s %9s %10s\n", "size", "regime", "identity", "turbinav",
               "element", "+overlay", "fps", "peak MiB");

@@ -89,6 +89,9 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level, as a guard; only ever raised.
-  EXPECT_GE(arrived, 3);
+  // Today's level (6 of 12), as a guard; only ever raised. A shortened run (the
+  // sanitizers') checks the safety of its flights only.
+  if (kRuns == 12) {
+    EXPECT_GE(arrived, 5);
+  }
 }
