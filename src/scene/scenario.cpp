@@ -129,13 +129,24 @@ SceneSpec random_view(std::mt19937_64& rng, const Intrinsics& k, const ViewRange
   return spec;
 }
 
-SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_parts) {
+namespace {
+
+// A random world without the turbine, the camera `min_height`..`max_height` up, any heading.
+SceneSpec turbine_free_view(std::mt19937_64& rng, const Intrinsics& k, double min_height,
+                            double max_height) {
   SceneSpec spec;
   spec.intrinsics = k;
   spec.turbine_present = false;
   randomise_world(rng, spec);
-  spec.pose.position = Eigen::Vector3d(0.0, 0.0, uniform(rng, 40.0, 120.0));
+  spec.pose.position = Eigen::Vector3d(0.0, 0.0, uniform(rng, min_height, max_height));
   spec.pose.heading_deg = uniform(rng, 0.0, 360.0);
+  return spec;
+}
+
+}  // namespace
+
+SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_parts) {
+  SceneSpec spec = turbine_free_view(rng, k, 40.0, 120.0);
   spec.pose.pitch_deg = uniform(rng, -12.0, 12.0);
   spec.pose.roll_deg = uniform(rng, -3.0, 3.0);
   if (uav_parts) spec.uav = random_uav_parts(rng);
@@ -143,12 +154,7 @@ SceneSpec random_empty_view(std::mt19937_64& rng, const Intrinsics& k, bool uav_
 }
 
 SceneSpec random_structures_view(std::mt19937_64& rng, const Intrinsics& k) {
-  SceneSpec spec;
-  spec.intrinsics = k;
-  spec.turbine_present = false;
-  randomise_world(rng, spec);
-  spec.pose.position = Eigen::Vector3d(0.0, 0.0, uniform(rng, 8.0, 60.0));
-  spec.pose.heading_deg = uniform(rng, 0.0, 360.0);
+  SceneSpec spec = turbine_free_view(rng, k, 8.0, 60.0);
   spec.pose.roll_deg = uniform(rng, -3.0, 3.0);
   const int count = std::uniform_int_distribution<int>(1, 5)(rng);
   const double half_fov = 0.5 * k.hfov_deg();
