@@ -1,10 +1,15 @@
 // One closed-loop flight in simulation, its log as CSV for plot_flight.py.
 //
 //   turbinenav-fly [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] [--log FILE]
+//   turbinenav-fly --flight N [--log FILE]     the closed-loop test's flight N, flown alone
+//
+// --trace prints the flight once a second (task, estimates against truth, command).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,32 +22,42 @@ int main(int argc, char** argv) {
   double phase = 20.0;
   unsigned long long seed = 1;
   std::string log_path = "out/fly/log.csv";
-  for (int i = 1; i + 1 < argc; i += 2) {
+  int flight = -1;
+  bool trace = false;
+  const std::map<std::string, std::function<void(const char*)>> options = {
+      {"--distance", [&](const char* v) { start.distance_m = std::atof(v); }},
+      {"--yaw", [&](const char* v) { start.yaw_deg = std::atof(v); }},
+      {"--camera", [&](const char* v) { start.heading_offset_deg = std::atof(v); }},
+      {"--phase", [&](const char* v) { phase = std::atof(v); }},
+      {"--seed", [&](const char* v) { seed = std::strtoull(v, nullptr, 10); }},
+      {"--flight", [&](const char* v) { flight = std::atoi(v); }},
+      {"--log", [&](const char* v) { log_path = v; }},
+  };
+  for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const char* v = argv[i + 1];
-    if (a == "--distance")
-      start.distance_m = std::atof(v);
-    else if (a == "--yaw")
-      start.yaw_deg = std::atof(v);
-    else if (a == "--camera")
-      start.heading_offset_deg = std::atof(v);
-    else if (a == "--phase")
-      phase = std::atof(v);
-    else if (a == "--seed")
-      seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--log")
-      log_path = v;
-    else {
+    if (a == "--trace") {
+      trace = true;
+      continue;
+    }
+    const auto option = options.find(a);
+    if (option == options.end() || i + 1 >= argc) {
       std::fprintf(stderr,
                    "usage: %s [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] "
-                   "[--log FILE]\n",
+                   "[--flight N] [--trace] [--log FILE]\n",
                    argv[0]);
       return 2;
     }
+    option->second(argv[++i]);
   }
   SceneSpec scene;
   scene.intrinsics = Intrinsics::from_hfov(480, 270, 60.0);
   scene.turbine.rotor_phase_deg = phase;
+  if (flight >= 0) {
+    const LoopFlight f = random_loop_flights(flight + 1).back();
+    scene = f.scene;
+    start = f.start;
+    seed = f.seed;
+  }
   const TurbineModel model = scene.turbine.data_sheet();
   const LoopParams params;
   std::vector<LoopSample> log;
@@ -75,6 +90,19 @@ int main(int argc, char** argv) {
                  s.command.yaw_rate);
   }
   std::fclose(f);
+  if (trace) {
+    double next = 0.0;
+    for (const LoopSample& s : log) {
+      if (s.time_s + 1e-6 < next) continue;
+      next += 1.0;
+      std::printf(
+          "%6.1f s %-7s %s%s distance %6.1f (true %5.1f) yaw %+6.1f (true %+6.1f) cmd f %+4.1f r "
+          "%+4.1f d %+4.1f yaw %+5.1f\n",
+          s.time_s, to_string(s.task), s.detected ? "D" : "-", s.fresh ? "F" : "-", s.distance_m,
+          s.true_distance_m, s.yaw_deg, s.true_yaw_deg, s.command.forward, s.command.right,
+          s.command.down, s.command.yaw_rate);
+    }
+  }
   std::printf(
       "%s after %.1f s: %.1f m from the tower, %+.1f deg off the axis, task %s; log in %s\n",
       r.arrived ? "arrived" : "not arrived", r.time_s, r.final_distance_m, r.final_yaw_deg,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <opencv2/imgproc.hpp>
 
@@ -9,6 +10,28 @@
 #include "turbinenav/scene/scenario.hpp"
 
 namespace turbinenav {
+
+std::vector<LoopFlight> random_loop_flights(int count, std::uint64_t series_seed) {
+  std::vector<LoopFlight> flights(std::max(count, 0));
+  std::mt19937_64 rng(series_seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    LoopFlight& f = flights[i];
+    f.scene.intrinsics = Intrinsics::from_hfov(480, 270, 60.0);
+    randomise_world(rng, f.scene);
+    f.scene.world.other_turbines.clear();
+    f.scene.turbine.rotor_heading_deg = uniform(0, 360);
+    f.scene.turbine.rotor_phase_deg = uniform(0, 360);
+    f.start.distance_m = uniform(40, 80);
+    f.start.yaw_deg = uniform(-60, 60);
+    f.start.heading_offset_deg = uniform(-45, 45);
+    f.start.height_m = uniform(-4, 4);
+    f.seed = 1000 + i;
+  }
+  return flights;
+}
 
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                            const LoopStart& start, const LoopParams& params, std::uint64_t seed,

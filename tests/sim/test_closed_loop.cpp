@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <thread>
 
 #include "rendered.hpp"
@@ -19,8 +18,7 @@ using namespace turbinenav;
 namespace {
 
 struct Flight {
-  LoopStart start;
-  SceneSpec scene;
+  LoopFlight flight;
   LoopResult result;
   bool moved_without_fresh_vision = false;
 };
@@ -35,24 +33,15 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
-  std::mt19937_64 rng(2026);
-  for (Flight& r : runs) {
-    r.scene.intrinsics = Intrinsics::from_hfov(480, 270, 60.0);
-    randomise_world(rng, r.scene);
-    r.scene.world.other_turbines.clear();
-    r.scene.turbine.rotor_heading_deg = std::uniform_real_distribution<double>(0, 360)(rng);
-    r.scene.turbine.rotor_phase_deg = std::uniform_real_distribution<double>(0, 360)(rng);
-    r.start.distance_m = std::uniform_real_distribution<double>(40, 80)(rng);
-    r.start.yaw_deg = std::uniform_real_distribution<double>(-60, 60)(rng);
-    r.start.heading_offset_deg = std::uniform_real_distribution<double>(-45, 45)(rng);
-    r.start.height_m = std::uniform_real_distribution<double>(-4, 4)(rng);
-  }
+  const std::vector<LoopFlight> flights = random_loop_flights(kRuns);
+  for (int i = 0; i < kRuns; ++i) runs[i].flight = flights[i];
   // Two workers: the machine's two cores.
   auto work = [&](int first) {
     for (int i = first; i < kRuns; i += 2) {
       std::vector<LoopSample> log;
-      runs[i].result = run_closed_loop(runs[i].scene, runs[i].scene.turbine.data_sheet(),
-                                       runs[i].start, params, 1000 + i, &log);
+      const LoopFlight& f = runs[i].flight;
+      runs[i].result =
+          run_closed_loop(f.scene, f.scene.turbine.data_sheet(), f.start, params, f.seed, &log);
       for (const LoopSample& s : log)
         if (s.command.translates() && !s.fresh) runs[i].moved_without_fresh_vision = true;
     }
@@ -77,7 +66,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
         "run %2d: start %4.1f m %+5.1f deg, camera %+5.1f deg off | %s after %5.1f s: %5.1f m "
         "%+5.1f deg "
         "(%s), clearance %4.1f m, detected %d/%d frames\n",
-        i, r.start.distance_m, r.start.yaw_deg, r.start.heading_offset_deg,
+        i, r.flight.start.distance_m, r.flight.start.yaw_deg, r.flight.start.heading_offset_deg,
         ok ? "ARRIVED" : "failed ", r.result.time_s, r.result.final_distance_m,
         r.result.final_yaw_deg, to_string(r.result.final_task), r.result.min_blade_clearance_m,
         r.result.detections, r.result.frames);

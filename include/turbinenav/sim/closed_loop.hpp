@@ -51,6 +51,17 @@ struct LoopResult {
   int frames = 0, detections = 0;
 };
 
+// The closed-loop test's flight number `index` (0, 1, ...) of the series drawn from `series_seed`:
+// a random world and turbine (no neighbours), a start 40-80 m from the tower, up to 60 degrees
+// off the rotor axis, the camera turned up to 45 degrees away, up to 4 m above or below the hub.
+// The same index always gives the same flight, so a failure can be flown again alone.
+struct LoopFlight {
+  SceneSpec scene;
+  LoopStart start;
+  std::uint64_t seed = 0;  // the vehicle's gusts and the sensor's noise
+};
+std::vector<LoopFlight> random_loop_flights(int count, std::uint64_t series_seed = 2026);
+
 // `scene` gives the turbine, world, camera intrinsics and sensor; its pose is the vehicle's.
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                            const LoopStart& start, const LoopParams& params, std::uint64_t seed,
