@@ -22,6 +22,7 @@ unit_tests = {
   'estimation' : 'unit/test_estimation.cpp',
   'tracking' : 'unit/test_tracking.cpp',
   'guidance' : 'unit/test_guidance.cpp',
+  'vehicle' : 'unit/test_vehicle.cpp',
   'mavlink' : 'unit/test_mavlink.cpp',
   'autopilot-session' : 'unit/test_autopilot_session.cpp',
 }

@@ -7,7 +7,11 @@ namespace turbinenav {
 
 Vehicle::Vehicle(const VehicleParams& params, const Eigen::Vector3d& position, double heading_deg,
                  std::uint64_t seed)
-    : params_(params), position_(position), heading_deg_(heading_deg), rng_(seed) {}
+    : params_(params),
+      position_(position),
+      target_(position),
+      heading_deg_(heading_deg),
+      rng_(seed) {}
 
 void Vehicle::command(double time_s, const Command& c) {
   pending_.emplace_back(time_s, c);
@@ -34,9 +38,16 @@ void Vehicle::step(double time_s, double dt) {
   const double h = deg2rad(heading_deg_);
   const Eigen::Vector3d forward(std::sin(h), std::cos(h), 0.0),
       right(std::cos(h), -std::sin(h), 0.0);
-  const Eigen::Vector3d target =
+  const Eigen::Vector3d commanded =
       forward * c.forward + right * c.right - Eigen::Vector3d::UnitZ() * c.down;
-  Eigen::Vector3d accel = (target - velocity_) / params_.velocity_lag_s;
+  target_ += commanded * dt;
+  Eigen::Vector3d error = target_ - position_;
+  if (error.norm() > params_.position_leash_m) {
+    error *= params_.position_leash_m / error.norm();
+    target_ = position_ + error;
+  }
+  const Eigen::Vector3d wanted = commanded + params_.position_gain * error;
+  Eigen::Vector3d accel = (wanted - velocity_) / params_.velocity_lag_s;
   if (accel.norm() > params_.max_accel) accel *= params_.max_accel / accel.norm();
   velocity_ += accel * dt;
 

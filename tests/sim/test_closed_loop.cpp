@@ -34,7 +34,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
   const std::vector<LoopFlight> flights = random_loop_flights(kRuns);
-  for (int i = 0; i < kRuns; ++i) runs[i].flight = flights[i];
+  for (int i = 0; i < kRuns; ++i)
+    runs[i].flight = flights[i];
   // Two workers: the machine's two cores.
   auto work = [&](int first) {
     for (int i = first; i < kRuns; i += 2) {
@@ -78,8 +79,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level (6 of 12), as a guard; only ever raised. A shortened run (the
-  // sanitizers') checks the safety of its flights only.
+  // Today's level (5 of 12 since the vehicle holds its place against gusts), as a guard; only
+  // ever raised. A shortened run (the sanitizers') checks the safety of its flights only.
   if (kRuns == 12) {
     EXPECT_GE(arrived, 5);
   }

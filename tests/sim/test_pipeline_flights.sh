@@ -3,7 +3,7 @@
 # from several seeded starts flown one after the other (real time: side by side on two cores
 # the frames come late and the flights stop being comparable). Every flight must stay farther
 # than 10 m from the blades, never command a translation without fresh vision, and write its
-# video, telemetry and trajectory; at least 1 of the 3 must end ARRIVED (held 3 s) at the
+# video, telemetry and trajectory; at least 2 of the 3 must end ARRIVED (held 3 s) at the
 # inspection point by the truth, within 3 m of the desired distance and 10 deg of the rotor axis. Issue 3's tighter target (1.5 m, 7 deg) is printed per flight (ON TARGET); the
 # in-process closed-loop test measures it over many starts. The flights run on the wall clock
 # (mavlinksink's rates and timeouts) and are not exactly repeatable.
@@ -46,7 +46,8 @@ for i in "${!starts[@]}"; do
   awk -v c="$clearance" 'BEGIN { exit !(c > 10) }' || { echo "run $i: came within $clearance m of a blade"; failed=1; }
 done
 echo "pipeline flights: $arrived of ${#starts[@]} arrived at the inspection point"
-# At least one must arrive. Two of three did until session 3; its CI run had one (a track lost
-# at close range, and a flight that chattered between T1 and ARRIVED at the goal): issue 3.
-[ "$arrived" -ge 1 ] || failed=1
+# Two of three must arrive. Session 4's vehicle holds its place against gusts as ArduCopter
+# does (session 3's drifted off in every hold, and two of its flights ended lost or chattering
+# at the goal): all three arrived, the second after 232 of its 240 s.
+[ "$arrived" -ge 2 ] || failed=1
 exit $failed

@@ -3,6 +3,10 @@
 // acceleration, after a command latency; wind gusts push it; a gimbal holds
 // the camera level but for a small residual; without a set-point for
 // `guided_timeout_s` it stops, as ArduPilot does.
+// As in ArduCopter's GUIDED mode, a velocity set-point moves a position target
+// and the position controller (a P gain, its error bounded by a leash) pulls
+// the vehicle back to it: a gust displaces it by a fraction of a metre, and a
+// zero set-point holds its place rather than letting the wind carry it off.
 #pragma once
 
 #include <deque>
@@ -24,6 +28,8 @@ struct VehicleParams {
   double gust_time_s = 4.0;          // their correlation time
   double gimbal_residual_deg = 1.0;  // roll and pitch left by the gimbal
   double command_latency_s = 0.1;
+  double position_gain = 1.0;     // 1/s (ArduCopter's PSC_POSXY_P, PSC_POSZ_P)
+  double position_leash_m = 5.0;  // the target is dragged along past this error
   double guided_timeout_s = 3.0;
 };
 
@@ -44,6 +50,7 @@ class Vehicle {
  private:
   VehicleParams params_;
   Eigen::Vector3d position_, velocity_ = Eigen::Vector3d::Zero(), gust_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_;  // the position controller's
   double heading_deg_, yaw_rate_ = 0.0;
   double roll_deg_ = 0.0, pitch_deg_ = 0.0;
   std::deque<std::pair<double, Command>> pending_;
