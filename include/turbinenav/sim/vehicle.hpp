@@ -5,7 +5,7 @@
 // `guided_timeout_s` it stops, as ArduPilot does.
 // As in ArduCopter's GUIDED mode, a velocity set-point moves a position target
 // and the position controller (a P gain, its error bounded by a leash) pulls
-// the vehicle back to it: a gust displaces it by a fraction of a metre, and a
+// the vehicle back to it: a gust displaces it by about a metre (0.4 m/s gusts), and a
 // zero set-point holds its place rather than letting the wind carry it off.
 #pragma once
 
