@@ -18,6 +18,7 @@ core_sources = files(
   'vision/edges.cpp',
   'vision/geometry.cpp',
   'vision/hub.cpp',
+  'vision/hub_body.cpp',
   'vision/lines.cpp',
   'vision/search_window.cpp',
   'vision/tower.cpp',

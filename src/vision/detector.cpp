@@ -38,6 +38,8 @@ const char* to_string(DetectFailure failure) {
       return "no-upper-blade";
     case DetectFailure::kBladesWithoutChord:
       return "blades-without-chord";
+    case DetectFailure::kNoHubBody:
+      return "no-hub-body";
     case DetectFailure::kNoHub:
       return "no-hub";
   }
@@ -210,6 +212,18 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
       chord += a.chord_px;
     if (chord / r.axes.size() < params_.min_chord_widths * r.scale_px) {
       r.failure = DetectFailure::kBladesWithoutChord;
+      r.axes.clear();
+      return false;
+    }
+  }
+  if (params_.require_hub_body) {
+    blade_angles_.clear();
+    for (const Blade& b : r.blades)
+      blade_angles_.push_back(b.angle_deg);
+    const HubBody body = hub_body(edge_detector_.smoothed(), r.hub, blade_angles_,
+                                  wrap_deg(180.0 - roll_deg), r.scale_px, params_.hub_body);
+    if (!body.ok(params_.hub_body)) {
+      r.failure = DetectFailure::kNoHubBody;
       r.axes.clear();
       return false;
     }

@@ -8,6 +8,7 @@
 #include "rendered.hpp"
 #include "turbinenav/vision/blade_axis.hpp"
 #include "turbinenav/vision/hub.hpp"
+#include "turbinenav/vision/hub_body.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -150,4 +151,44 @@ TEST(Hub, AnAxisMissingTheOthersCrossingIsDropped) {
   ASSERT_TRUE(intersect_axes(kept, crossing));
   EXPECT_EQ(kept.size(), 3u);
   EXPECT_GT(std::hypot(crossing.x - hub.x, crossing.y - hub.y), 1.5);
+}
+
+namespace {
+
+// Three blades from `hub` at 0, 120 and 240 degrees, `chord` px wide, over a plain background.
+cv::Mat rotor_lines(cv::Point2f hub, int chord, int spinner_radius) {
+  cv::Mat img(270, 480, CV_8UC1, cv::Scalar(100));
+  for (const double a : {0.0, 120.0, 240.0}) {
+    const double t = a * M_PI / 180.0;
+    const cv::Point2f tip(hub.x + 120.f * static_cast<float>(std::sin(t)),
+                          hub.y - 120.f * static_cast<float>(std::cos(t)));
+    cv::line(img, hub, tip, cv::Scalar(180), chord);
+  }
+  if (spinner_radius > 0) cv::circle(img, hub, spinner_radius, cv::Scalar(170), cv::FILLED);
+  return img;
+}
+
+}  // namespace
+
+TEST(HubBody, ASpinnerIsABodyWiresMeetingAreNot) {
+  const cv::Point2f hub(240.f, 135.f);
+  const std::vector<double> blades = {0.0, 120.0, 240.0};
+  const HubBodyParams params;
+  const HubBody spinner = hub_body(rotor_lines(hub, 12, 9), hub, blades, 180.0, 14.0, params);
+  EXPECT_TRUE(spinner.judged);
+  EXPECT_GT(spinner.fraction, 0.95);
+  EXPECT_TRUE(spinner.ok(params));
+  // Wires: lines 1 px wide meeting at a point, no body there.
+  const HubBody wires = hub_body(rotor_lines(hub, 1, 0), hub, blades, 180.0, 14.0, params);
+  EXPECT_TRUE(wires.judged);
+  EXPECT_LT(wires.fraction, 0.3);
+  EXPECT_FALSE(wires.ok(params));
+}
+
+TEST(HubBody, NoJudgementWithoutBackgroundInTheImage) {
+  // The whole frame is the spinner (a hub metres away): nothing to compare with.
+  const cv::Mat img(60, 60, CV_8UC1, cv::Scalar(170));
+  const HubBody body = hub_body(img, {30.f, 30.f}, {0.0, 120.0, 240.0}, 180.0, 40.0, {});
+  EXPECT_FALSE(body.judged);
+  EXPECT_TRUE(body.ok({}));
 }

@@ -12,6 +12,7 @@
 #include "turbinenav/vision/convergence.hpp"
 #include "turbinenav/vision/edges.hpp"
 #include "turbinenav/vision/hub.hpp"
+#include "turbinenav/vision/hub_body.hpp"
 #include "turbinenav/vision/lines.hpp"
 #include "turbinenav/vision/tower.hpp"
 
@@ -38,6 +39,8 @@ struct DetectorParams {
   // Blades are bodies as wide as the tower near the hub, not lines: blade axes
   // whose mean chord is under this many tower widths are wires or edges.
   double min_chord_widths = 0.5;
+  HubBodyParams hub_body;
+  bool require_hub_body = true;
   int min_blades = 2;
   double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
   double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
@@ -56,6 +59,7 @@ enum class DetectFailure {
   kBladesInconsistent,
   kNoUpperBlade,
   kBladesWithoutChord,
+  kNoHubBody,
   kNoHub
 };
 
@@ -137,6 +141,7 @@ class Detector {
   std::vector<Blade> groups_;
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
+  std::vector<double> blade_angles_;
 };
 
 }  // namespace turbinenav
