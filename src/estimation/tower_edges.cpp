@@ -195,10 +195,22 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
     if (left + params.strip_min_step <= right) shaded = -1;
     if (right + params.strip_min_step <= left) shaded = +1;
   }
-  fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, width, y_from, y_to, params, edges.left);
-  if (tower.two_edges)
-    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, width, y_from, y_to, params,
-             edges.right);
+  // Each edge is profiled on its own rows (and a little beyond): where a blade hides it, the
+  // profiles would find the blade's edges.
+  auto rows_of = [&](cv::Vec2f rows, double& from, double& to) {
+    const double reach = params.beyond_pieces_frac * smoothed.rows;
+    from = y_from, to = y_to;
+    if (rows[1] > rows[0]) {
+      from = std::max(y_from, rows[0] - reach);
+      to = std::min(y_to, rows[1] + reach);
+    }
+    return to - from >= params.min_points;
+  };
+  double from = y_from, to = y_to;
+  if (rows_of(tower.left_rows, from, to))
+    fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, width, from, to, params, edges.left);
+  if (tower.two_edges && rows_of(tower.right_rows, from, to))
+    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, width, from, to, params, edges.right);
   return edges.ok();
 }
 

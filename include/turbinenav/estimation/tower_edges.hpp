@@ -21,6 +21,8 @@ struct TowerEdgeParams {
   double min_gradient = 3.0;     // grey levels per pixel at the peak
   double top_margin_px = 3.0;    // rows below the tower's top left out (the nacelle's shadow)
   int min_points = 8;
+  double beyond_pieces_frac =
+      0.05;  // profiles reach this far (of the height) past an edge's pieces
 };
 
 // x = a + b y, fitted to `points` edge peaks with residual `rms_px`.

@@ -14,8 +14,10 @@ namespace turbinenav {
 struct TowerParams {
   double angle_tolerance_deg = 4.0;  // from the roll-corrected vertical
   double bottom_margin_frac =
-      0.45;                      // an edge reaches this far (fraction of height) up from the bottom
-  double min_span_frac = 0.2;    // and spans at least this fraction of the height
+      0.45;                    // an edge reaches this far (fraction of height) up from the bottom
+  double min_span_frac = 0.2;  // and spans at least this fraction of the height
+  // ... or at least this fraction of that, paired with an edge whose span makes up the rest
+  double min_partial_span = 0.5;
   double max_gap_frac = 0.2;     // largest gap between the collinear pieces of one edge
   double max_width_frac = 0.35;  // widest tower, fraction of the image width, at the bottom row
   double edge_merge_frac =
@@ -30,6 +32,8 @@ struct Tower {
   std::vector<int> lines;  // indices of all its segments
   Segment left, right;     // representative outer edges (equal when only one edge was seen)
   bool two_edges = false;
+  // Rows each edge's pieces cover (a blade in front can hide part of either).
+  cv::Vec2f left_rows{0.f, 0.f}, right_rows{0.f, 0.f};
   cv::Point2f top;  // highest point of its segments: the first hub guess
   float width_at_top_px = NAN;
   float length_sum = 0.f;
