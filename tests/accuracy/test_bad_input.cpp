@@ -78,5 +78,5 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  EXPECT_LE(scenes_with_hub, 36);  // 33 of 200 today (39 before the hub-body check): only tightens
+  EXPECT_LE(scenes_with_hub, 35);  // 32 of 200 today (39 before session 4): only tightens
 }
