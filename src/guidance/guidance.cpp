@@ -75,8 +75,10 @@ Command Guidance::step(const GuidanceInput& in) {
   } else {
     task_ = Task::kArrived;
   }
-  // Stale vision (a coasting track) may turn the camera but never move the UAV.
-  if (!in.fresh) cmd.forward = cmd.right = cmd.down = 0.0;
+  // Stale vision (a coasting track) may turn the camera but never move the UAV. Nor may a hub
+  // whose tower has not been measured: a building's corner or a pylon's cross-arms can pass
+  // for a rotor in one frame, and a turbine is only confirmed by its tower's width.
+  if (!in.fresh || !std::isfinite(in.distance_m)) cmd.forward = cmd.right = cmd.down = 0.0;
   return cmd;
 }
 

@@ -52,6 +52,16 @@ TEST(Guidance, T1TurnsTowardTheHubAndClimbsOrDescends) {
   EXPECT_LT(left_high.down, 0.0);
 }
 
+TEST(Guidance, AnUnmeasuredTowerTurnsTheCameraButNeverMovesTheUav) {
+  Guidance g;
+  const Command c = g.step(seen(8.0, 6.0, NAN, NAN));
+  EXPECT_EQ(g.task(), Task::kT1);
+  EXPECT_GT(c.yaw_rate, 0.0);
+  EXPECT_FALSE(c.translates());
+  // Once the tower is measured, T1 climbs or descends again.
+  EXPECT_GT(g.step(seen(8.0, 6.0, 50.0, NAN)).down, 0.0);
+}
+
 TEST(Guidance, T1HasHysteresisAtTheBoxEdge) {
   Guidance g;
   g.step(seen(5.0, 0.0, 50.0, 0.0));
