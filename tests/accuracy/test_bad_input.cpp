@@ -79,4 +79,5 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
   EXPECT_LE(scenes_with_hub, 35);  // 32 of 200 today (39 before session 4): only tightens
+  EXPECT_LE(t.translations, 90);   // 82 of 1000 frames today (143 before session 4): the same
 }
