@@ -14,7 +14,6 @@ struct Edge {
   float x_bottom = 0.f;  // where the longest segment meets the bottom row
   float length_sum = 0.f;
   float top = 0.f, bottom = 0.f;  // rows its pieces cover
-  bool partial = false;           // shorter than a tower edge alone must be
 };
 
 void finish_tower(const std::vector<Segment>& lines, const std::vector<Edge>& edges, size_t first,
@@ -189,11 +188,7 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
       reach = std::min(reach, s.top_y());
     }
     chain.resize(kept);
-    // A blade in front of the tower can cut both its edges short, at different heights:
-    // such a piece may still pair with the other edge's when together they span the tower.
-    const float span = lines[chain.front()].bottom_y() - reach;
-    if (span < params.min_partial_span * min_span) continue;
-    e.partial = span < min_span;
+    if (lines[chain.front()].bottom_y() - reach < min_span) continue;
     e.top = reach;
     e.bottom = lines[chain.front()].bottom_y();
     e.lines = chain;
@@ -202,7 +197,7 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
     for (int i : chain) {
       if (lines[i].length() > lines[e.longest].length()) e.longest = i;
       e.length_sum += lines[i].length();
-      if (!e.partial) tower_segment[i] = 1;
+      tower_segment[i] = 1;
     }
     e.x_bottom = x_at_y(lines[e.longest], bottom);
     edges.push_back(std::move(e));
@@ -224,10 +219,6 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
     for (size_t j = i + 1; j < edges.size(); ++j) {
       const float width = edges[j].x_bottom - edges[i].x_bottom;
       if (width > max_width) break;
-      if ((edges[i].partial || edges[j].partial) &&
-          std::max(edges[i].bottom, edges[j].bottom) - std::min(edges[i].top, edges[j].top) <
-              min_span)
-        continue;
       const Segment& l = lines[edges[i].longest];
       const Segment& r = lines[edges[j].longest];
       if (undirected_between_deg(undirected_deg(l), undirected_deg(r)) > params.max_edge_angle_deg)
@@ -278,9 +269,6 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   for (const Pair& p : pairs) {
     candidates.emplace_back();
     finish_tower(lines, edges, p.first, p.last, candidates.back());
-    for (const size_t e : {p.first, p.last})
-      for (int i : edges[e].lines)
-        tower_segment[i] = 1;
   }
 
   std::vector<size_t> singles(edges.size());
@@ -288,7 +276,6 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   std::sort(singles.begin(), singles.end(),
             [&](size_t a, size_t b) { return edges[a].length_sum > edges[b].length_sum; });
   for (size_t e : singles) {
-    if (edges[e].partial) continue;
     candidates.emplace_back();
     finish_tower(lines, edges, e, e, candidates.back());
   }

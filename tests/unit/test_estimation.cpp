@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <opencv2/imgproc.hpp>
+
 #include "rendered.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 
@@ -178,4 +180,25 @@ TEST(Estimation, ShadedLimbOutlineBeatsTheShadingRamp) {
   std::sort(errors.begin(), errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.03);
   EXPECT_GE(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.05; }), 6);
+}
+
+TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
+  // A tower 30 px wide; a bright blade in front hides its right edge above row 200, its own
+  // edge 2 px farther right. Hough saw the tower's right edge below the blade only.
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  cv::rectangle(grey, cv::Rect(100, 100, 30, 170), cv::Scalar(170), cv::FILLED);
+  cv::rectangle(grey, cv::Rect(115, 100, 17, 100), cv::Scalar(230), cv::FILLED);
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Tower tower;
+  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
+  tower.right = {{130.f, 269.f}, {130.f, 205.f}};
+  tower.two_edges = true;
+  tower.top = {100.f, 100.f};
+  tower.left_rows = {100.f, 269.f};
+  tower.right_rows = {205.f, 269.f};
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(150.0), 99.5, 0.3);
+  EXPECT_NEAR(edges.right.x_at(150.0), 129.5, 0.3);  // not the blade's edge, 2 px out
+  EXPECT_NEAR(edges.width_at(150.0), 30.0, 0.5);
 }

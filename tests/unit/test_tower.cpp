@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 #include "rendered.hpp"
 #include "turbinenav/vision/detector.hpp"
 
@@ -86,28 +84,4 @@ TEST(Tower, PrefersTheNearTowerToADistantOne) {
   const int row = 230;
   EXPECT_NEAR(towers.front().axis_x_at(row),
               0.5 * (r.truth.tower_left_x[row] + r.truth.tower_right_x[row]), 2.0);
-}
-
-TEST(Tower, PairsEdgesABladeCutShortAtDifferentHeights) {
-  // A tower band 30 px wide; a blade in front hides the left edge's lower part and the right
-  // edge's upper part, leaving each 50 px, under the 54 px (0.2 of the height) one edge needs.
-  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
-  cv::rectangle(grey, cv::Rect(100, 140, 31, 130), cv::Scalar(180), cv::FILLED);
-  const std::vector<Segment> lines = {{{100.f, 150.f}, {100.f, 200.f}},
-                                      {{130.f, 218.f}, {130.f, 268.f}}};
-  std::vector<Tower> towers;
-  std::vector<char> marks;
-  find_towers(lines, grey, 0.0, TowerParams{}, towers, marks);
-  ASSERT_EQ(towers.size(), 1u);
-  EXPECT_TRUE(towers[0].two_edges);
-  EXPECT_NEAR(towers[0].width_at(200.f), 30.f, 0.5f);
-  EXPECT_EQ(marks, std::vector<char>({1, 1}));
-  // Alone, either piece is too short to be a tower; and two pieces that do not reach
-  // across the tower's height together are not one either.
-  find_towers({lines[0]}, grey, 0.0, TowerParams{}, towers, marks);
-  EXPECT_TRUE(towers.empty());
-  const std::vector<Segment> overlapping = {{{100.f, 205.f}, {100.f, 245.f}},
-                                            {{130.f, 215.f}, {130.f, 255.f}}};
-  find_towers(overlapping, grey, 0.0, TowerParams{}, towers, marks);
-  EXPECT_TRUE(towers.empty());
 }

@@ -14,10 +14,8 @@ namespace turbinenav {
 struct TowerParams {
   double angle_tolerance_deg = 4.0;  // from the roll-corrected vertical
   double bottom_margin_frac =
-      0.45;                    // an edge reaches this far (fraction of height) up from the bottom
-  double min_span_frac = 0.2;  // and spans at least this fraction of the height
-  // ... or at least this fraction of that, paired with an edge whose span makes up the rest
-  double min_partial_span = 0.5;
+      0.45;                      // an edge reaches this far (fraction of height) up from the bottom
+  double min_span_frac = 0.2;    // and spans at least this fraction of the height
   double max_gap_frac = 0.2;     // largest gap between the collinear pieces of one edge
   double max_width_frac = 0.35;  // widest tower, fraction of the image width, at the bottom row
   double edge_merge_frac =
