@@ -78,6 +78,6 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  EXPECT_LE(scenes_with_hub, 35);  // 32 of 200 today (39 before session 4): only tightens
-  EXPECT_LE(t.translations, 90);   // 82 of 1000 frames today (143 before session 4): the same
+  EXPECT_LE(scenes_with_hub, 35);  // 33 of 200 today (39 before session 4): only tightens
+  EXPECT_LE(t.translations, 80);   // 72 of 1000 frames today (143 before session 4): the same
 }
