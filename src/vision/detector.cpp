@@ -217,10 +217,7 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
     }
   }
   if (params_.require_hub_body) {
-    blade_angles_.clear();
-    for (const Blade& b : r.blades)
-      blade_angles_.push_back(b.angle_deg);
-    const HubBody body = hub_body(edge_detector_.smoothed(), r.hub, blade_angles_,
+    const HubBody body = hub_body(edge_detector_.smoothed(), r.hub, r.blades,
                                   wrap_deg(180.0 - roll_deg), r.scale_px, params_.hub_body);
     if (!body.ok(params_.hub_body)) {
       r.failure = DetectFailure::kNoHubBody;

@@ -12,7 +12,7 @@ namespace turbinenav {
 namespace {
 
 // The median grey of a ring of samples round `hub` at `reach`, clear of the blades and the tower.
-bool ring_background(const cv::Mat& grey, cv::Point2f hub, const std::vector<double>& blades_deg,
+bool ring_background(const cv::Mat& grey, cv::Point2f hub, const std::vector<Blade>& blades,
                      double down_deg, double reach, const HubBodyParams& p, double& background) {
   constexpr int kRing = 24;
   std::array<int, kRing> samples{};
@@ -20,8 +20,8 @@ bool ring_background(const cv::Mat& grey, cv::Point2f hub, const std::vector<dou
   for (int i = 0; i < kRing; ++i) {
     const double direction = 360.0 * i / kRing;
     bool clear = angle_between_deg(direction, down_deg) >= p.clear_of_tower_deg;
-    for (const double blade : blades_deg)
-      clear = clear && angle_between_deg(direction, blade) >= p.clear_of_blades_deg;
+    for (const Blade& blade : blades)
+      clear = clear && angle_between_deg(direction, blade.angle_deg) >= p.clear_of_blades_deg;
     if (!clear) continue;
     const double t = deg2rad(direction);
     const int x = static_cast<int>(std::lround(hub.x + reach * std::sin(t)));
@@ -60,10 +60,10 @@ double disc_fraction(const cv::Mat& grey, cv::Point2f hub, double r, double back
 
 }  // namespace
 
-HubBody hub_body(const cv::Mat& grey, cv::Point2f hub, const std::vector<double>& blades_deg,
+HubBody hub_body(const cv::Mat& grey, cv::Point2f hub, const std::vector<Blade>& blades,
                  double down_deg, double scale_px, const HubBodyParams& p) {
   HubBody body;
-  if (blades_deg.size() < 2 || grey.empty() || !std::isfinite(hub.x) || !std::isfinite(hub.y))
+  if (blades.size() < 2 || grey.empty() || !std::isfinite(hub.x) || !std::isfinite(hub.y))
     return body;
   // Rings of samples, away from every blade and from the tower: the nearest that is
   // background is not known when the tower's width (the scale) is a stand-in.
@@ -71,7 +71,7 @@ HubBody hub_body(const cv::Mat& grey, cv::Point2f hub, const std::vector<double>
   for (const double ring : {1.0, 2.0, 4.0}) {
     const double reach = ring * p.gap_widths * scale_px;
     double background = 0.0;
-    if (!ring_background(grey, hub, blades_deg, down_deg, reach, p, background)) continue;
+    if (!ring_background(grey, hub, blades, down_deg, reach, p, background)) continue;
     const double fraction = disc_fraction(grey, hub, r, background, p.min_step);
     if (!body.judged || fraction > body.fraction) {
       body.fraction = fraction;

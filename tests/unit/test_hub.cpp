@@ -168,11 +168,18 @@ cv::Mat rotor_lines(cv::Point2f hub, int chord, int spinner_radius) {
   return img;
 }
 
+std::vector<Blade> three_blades() {
+  std::vector<Blade> blades(3);
+  for (int i = 0; i < 3; ++i)
+    blades[i].angle_deg = 120.0 * i;
+  return blades;
+}
+
 }  // namespace
 
 TEST(HubBody, ASpinnerIsABodyWiresMeetingAreNot) {
   const cv::Point2f hub(240.f, 135.f);
-  const std::vector<double> blades = {0.0, 120.0, 240.0};
+  const std::vector<Blade> blades = three_blades();
   const HubBodyParams params;
   const HubBody spinner = hub_body(rotor_lines(hub, 12, 9), hub, blades, 180.0, 14.0, params);
   EXPECT_TRUE(spinner.judged);
@@ -188,7 +195,8 @@ TEST(HubBody, ASpinnerIsABodyWiresMeetingAreNot) {
 TEST(HubBody, NoJudgementWithoutBackgroundInTheImage) {
   // The whole frame is the spinner (a hub metres away): nothing to compare with.
   const cv::Mat img(60, 60, CV_8UC1, cv::Scalar(170));
-  const HubBody body = hub_body(img, {30.f, 30.f}, {0.0, 120.0, 240.0}, 180.0, 40.0, {});
+  const std::vector<Blade> blades = three_blades();
+  const HubBody body = hub_body(img, {30.f, 30.f}, blades, 180.0, 40.0, {});
   EXPECT_FALSE(body.judged);
   EXPECT_TRUE(body.ok({}));
 }

@@ -141,7 +141,6 @@ class Detector {
   std::vector<Blade> groups_;
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
-  std::vector<double> blade_angles_;
 };
 
 }  // namespace turbinenav

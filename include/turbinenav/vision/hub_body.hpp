@@ -8,12 +8,14 @@
 
 #include <opencv2/core.hpp>
 
+#include "turbinenav/vision/blades.hpp"
+
 namespace turbinenav {
 
 struct HubBodyParams {
   double radius_widths = 0.3;  // the disc tested, tower widths (inside any spinner)
   double min_radius_px = 1.5;
-  double gap_widths = 2.0;  // background sampled on a ring this far out, between the blades
+  double gap_widths = 2.0;  // background sampled on rings 1, 2 and 4 times this far out (widths)
   double clear_of_blades_deg = 20.0;
   double clear_of_tower_deg = 30.0;
   int min_samples = 3;        // fewer inside the image: no judgement
@@ -28,9 +30,9 @@ struct HubBody {
   bool ok(const HubBodyParams& p) const { return !judged || fraction >= p.min_fraction; }
 };
 
-// `grey`: the smoothed image; `blades_deg`: image directions from up, clockwise; `down_deg`
-// the direction of the tower (its gap is not background). `scale_px`: the tower's width.
-HubBody hub_body(const cv::Mat& grey, cv::Point2f hub, const std::vector<double>& blades_deg,
+// `grey`: the smoothed image; `down_deg` the direction of the tower (its gap is not
+// background), from up, clockwise, as the blades' are. `scale_px`: the tower's width.
+HubBody hub_body(const cv::Mat& grey, cv::Point2f hub, const std::vector<Blade>& blades,
                  double down_deg, double scale_px, const HubBodyParams& params);
 
 }  // namespace turbinenav
