@@ -31,6 +31,7 @@ core_sources = files(
   'estimation/estimator.cpp',
   'estimation/range.cpp',
   'estimation/tower_edges.cpp',
+  'estimation/rotor_shape_yaw.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
   'autopilot/session.cpp',

@@ -20,6 +20,7 @@ unit_tests = {
   'search' : 'unit/test_search.cpp',
   'hard-cases' : 'unit/test_hard_cases.cpp',
   'estimation' : 'unit/test_estimation.cpp',
+  'rotor-shape' : 'unit/test_rotor_shape.cpp',
   'tracking' : 'unit/test_tracking.cpp',
   'guidance' : 'unit/test_guidance.cpp',
   'vehicle' : 'unit/test_vehicle.cpp',

@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace turbinenav {
 
 namespace {
 
-void blade_orientation(const Detection& d, double roll_deg, FrameEstimate& e) {
+void blade_orientation(const Detection& d, double roll_deg, const EstimatorParams& params,
+                       FrameEstimate& e) {
   e.blade_count = 0;
   // The blade axes are the sharper measure of direction; the groups serve otherwise.
-  if (d.axes.size() >= d.blades.size()) {
+  const bool from_axes = d.axes.size() >= d.blades.size();
+  e.blade_sigma_deg = from_axes ? params.blade_sigma_axes_deg : params.blade_sigma_groups_deg;
+  if (from_axes) {
     for (const BladeAxis& a : d.axes)
       if (e.blade_count < 3)
         e.blades_deg[e.blade_count++] =
@@ -28,6 +32,45 @@ void blade_orientation(const Detection& d, double roll_deg, FrameEstimate& e) {
   e.rotor_phase_deg = phase;
 }
 
+// The two yaws weighted by their uncertainties where they agree. The gap's
+// sigma is widened first by what its fit cannot see, so that at large |psi|
+// the shape weighs more and near 0 the gap does. Where they disagree one of
+// them is broken: the shape's fit can show it (three angles, two unknowns),
+// the gap's cannot, so a shape whose angles fit within their noise is kept.
+YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, double blade_sigma_deg,
+                        const EstimatorParams& params) {
+  if (!shape.ok()) return gap;
+  // Alone, or against the gap, only a sharp shape is taken.
+  const bool sharp = shape.sigma_deg <= params.rotor_shape_max_sigma_deg;
+  YawEstimate y = gap;
+  auto take_shape = [&] {
+    y.yaw_deg = shape.yaw_deg;
+    y.sigma_deg = shape.sigma_deg;
+    y.reason = "ok";
+    y.source = YawEstimate::Source::kRotorShape;
+  };
+  // A gap outside asin's domain says the tower, the hub or the range is wrong:
+  // no yaw then. Only a gap without a range leaves the shape alone to speak.
+  if (!gap.ok()) {
+    if (sharp && std::strcmp(gap.reason, "no-distance") == 0) take_shape();
+    return y;
+  }
+  const double range_part =
+      rad2deg(params.gap_range_error * std::abs(std::tan(deg2rad(gap.yaw_deg))));
+  const double gap_sigma =
+      std::hypot(gap.sigma_deg, std::hypot(params.gap_model_sigma_deg, range_part));
+  if (std::abs(gap.yaw_deg - shape.yaw_deg) > 3.0 * std::hypot(gap_sigma, shape.sigma_deg)) {
+    if (sharp && shape.rms_deg <= blade_sigma_deg) take_shape();
+    return y;
+  }
+  const double w_gap = 1.0 / (gap_sigma * gap_sigma);
+  const double w_shape = 1.0 / (shape.sigma_deg * shape.sigma_deg);
+  y.yaw_deg = (w_gap * gap.yaw_deg + w_shape * shape.yaw_deg) / (w_gap + w_shape);
+  y.sigma_deg = 1.0 / std::sqrt(w_gap + w_shape);
+  y.source = YawEstimate::Source::kBoth;
+  return y;
+}
+
 }  // namespace
 
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
@@ -43,7 +86,14 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
         d.axes.size() >= 2 ? params.hub_sigma_axes_px : params.hub_sigma_lines_widths * d.scale_px;
     e.yaw = relative_yaw(d.hub, hub_sigma, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);
-    blade_orientation(d, roll_deg, e);
+    blade_orientation(d, roll_deg, params, e);
+    // The shape gives |psi|; its sign is the gap's, which needs no range.
+    if (e.blade_count == 3 && std::isfinite(e.yaw.delta_px) && e.yaw.delta_px != 0.0) {
+      const RotorShapeYaw shape =
+          yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg, camera, e.blade_sigma_deg,
+                               e.yaw.delta_px > 0 ? 1 : -1);
+      e.yaw = combine_yaw(e.yaw, shape, e.blade_sigma_deg, params);
+    }
   }
   return e;
 }

@@ -11,36 +11,35 @@ YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges&
     y.reason = "no-tower-axis";
     return y;
   }
+  // The gap's sign is known without a range: the rotor shape's fit needs it.
+  y.delta_px = hub.x - edges.axis_at(hub.y);
   if (!(distance_m > turbine.hub_offset)) {
     y.reason = "no-distance";
     return y;
   }
-  y.delta_px = hub.x - edges.axis_at(hub.y);
-  const double phi = std::atan((edges.axis_at(hub.y) - camera.cx) / camera.fx);
-  const double c2 = std::cos(phi) * std::cos(phi);
+  const double phi_tower = std::atan((edges.axis_at(hub.y) - camera.cx) / camera.fx);
+  const double phi_rotor = std::atan((hub.x - camera.cx) / camera.fx);
   // Gap in pixels per unit sin(psi), at unit range.
-  const double gap_scale = camera.fx * turbine.hub_offset / c2;
-  double psi = 0.0;
-  for (int step = 0; step < 4; ++step) {
-    const double s = y.delta_px * (distance_m - turbine.hub_offset * std::cos(psi)) / gap_scale;
-    // Outside asin's domain the gap is not a rotor's: no yaw, rather than a clamped one.
-    if (!(std::abs(s) <= 1.0)) {
-      y.reason = "out-of-domain";
-      return y;
-    }
-    psi = std::asin(s);
+  const double gap_scale =
+      camera.fx * turbine.hub_offset / (std::cos(phi_tower) * std::cos(phi_rotor));
+  const double s = y.delta_px * distance_m / gap_scale;
+  // Outside asin's domain the gap is not a rotor's: no yaw, rather than a clamped one.
+  if (!(std::abs(s) <= 1.0)) {
+    y.reason = "out-of-domain";
+    return y;
   }
+  const double psi = std::asin(s);
   y.yaw_deg = rad2deg(psi);
   // First-order propagation of the gap's and the range's uncertainty.
   const double sigma_delta =
       std::hypot(hub_sigma_px, std::hypot(edges.left.sigma_px(), edges.right.sigma_px()) / 2);
-  const double range = distance_m - turbine.hub_offset * std::cos(psi);
-  const double d_delta = range / (gap_scale * std::cos(psi));
-  const double d_range = std::tan(psi) / range;
+  const double d_delta = distance_m / (gap_scale * std::cos(psi));
+  const double d_range = std::tan(psi) / distance_m;
   const double sigma = std::hypot(
       d_delta * sigma_delta, std::isfinite(distance_sigma_m) ? d_range * distance_sigma_m : 0.0);
   y.sigma_deg = rad2deg(sigma);
   y.reason = "ok";
+  y.source = YawEstimate::Source::kGap;
   return y;
 }
 

@@ -72,6 +72,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   Detector detector;
   std::vector<double> range_errors, yaw_errors;
   int frames = 0, signs = 0, signs_right = 0;
+  int by_source[4] = {0, 0, 0, 0};
   while (frames < 200) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
@@ -84,6 +85,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
     if (e.range.ok())
       range_errors.push_back(100.0 * std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0));
     if (e.yaw.ok()) {
+      ++by_source[static_cast<int>(e.yaw.source)];
       yaw_errors.push_back(std::abs(e.yaw.yaw_deg - r.truth.yaw_deg));
       if (std::abs(r.truth.yaw_deg) > 5.0) {
         ++signs;
@@ -105,9 +107,13 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
       "(|yaw| > 5)\n",
       yaw_errors.size(), frames, yaw_median, yaw_errors[yaw_errors.size() * 9 / 10], signs_right,
       signs);
-  // Issue 3's targets are medians of 5 % and 3 degrees; yaw is not there yet.
+  std::printf("yaw from the gap alone %d, the rotor's shape alone %d, both combined %d\n",
+              by_source[1], by_source[2], by_source[3]);
+  // Issue 3's targets are medians of 5 % and 3 degrees. The gap alone gives
+  // 2.93 degrees here; with the rotor's shape 1.82.
   EXPECT_LE(range_median, 5.0);
-  EXPECT_LE(yaw_median, 4.5);
+  EXPECT_LE(yaw_median, 2.5);
+  EXPECT_GE(by_source[3], by_source[1]);
   EXPECT_GE(signs_right, 0.9 * signs);
 }
 

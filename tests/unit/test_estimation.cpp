@@ -83,6 +83,28 @@ TEST(Estimation, RangeFromTheTrueOutlineIsExactWithTheTaperModel) {
   }
 }
 
+TEST(Estimation, YawFromTheTrueGapAndRangeIsExact) {
+  // The gap's law of sines holds for the range to the tower, not to the rotor:
+  // with the latter, 40 degrees read as 37 at 55 m.
+  for (double distance : {30.0, 55.0, 80.0}) {
+    for (double yaw : {-45.0, -20.0, 10.0, 40.0}) {
+      const SceneSpec s = easy_view(distance, yaw);
+      const GroundTruth gt = compute_ground_truth(s);
+      TowerEdges edges;
+      const int from = static_cast<int>(gt.tower_top_px.y()) + 5, to = s.intrinsics.height - 1;
+      edges.left = truth_line(gt.tower_left_x, from, to);
+      edges.right = truth_line(gt.tower_right_x, from, to);
+      edges.y_from = from;
+      edges.y_to = to;
+      const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
+      const YawEstimate y = relative_yaw(hub, 0.5, edges, gt.distance_tower_m, 0.5, s.intrinsics,
+                                         s.turbine.data_sheet());
+      ASSERT_TRUE(y.ok()) << distance << " " << yaw;
+      EXPECT_NEAR(y.yaw_deg, gt.yaw_deg, 0.5) << distance << " " << yaw;
+    }
+  }
+}
+
 TEST(Estimation, RangeAndYawOnOvercastViews) {
   // Flat light: both of the tower's limbs stand out from the background. From
   // 40 m out; under 30 m the recognition itself is not yet reliable (README).
@@ -121,7 +143,26 @@ TEST(Estimation, RangeAndYawOnOvercastViews) {
   std::printf("median range error %.1f %%, median yaw error %.1f deg over %d views\n",
               100 * range_errors[frames / 2], yaw_errors[frames / 2], frames);
   EXPECT_LT(range_errors[frames / 2], 0.03);
-  EXPECT_LT(yaw_errors[frames / 2], 4.0);
+  EXPECT_LT(yaw_errors[frames / 2], 2.5);
+}
+
+TEST(Estimation, FarOffTheAxisTheRotorsShapeJoinsTheGap) {
+  SceneSpec s = easy_view(55.0, 38.0, 25.0);
+  s.world.sky = Sky::kOvercast;
+  const Measured m = measure(s);
+  ASSERT_TRUE(m.found);
+  const YawEstimate& y = m.estimate.yaw;
+  ASSERT_TRUE(y.ok());
+  ASSERT_EQ(m.estimate.blade_count, 3);
+  EXPECT_EQ(y.source, YawEstimate::Source::kBoth);
+  EXPECT_NEAR(y.yaw_deg, m.frame.truth.yaw_deg, 3.0);
+  // Near the axis the shape is blind: the gap alone speaks.
+  SceneSpec near_axis = easy_view(55.0, 3.0, 25.0);
+  near_axis.world.sky = Sky::kOvercast;
+  const Measured n = measure(near_axis);
+  ASSERT_TRUE(n.estimate.yaw.ok());
+  EXPECT_NEAR(n.estimate.yaw.yaw_deg, n.frame.truth.yaw_deg, 3.0);
+  EXPECT_GT(n.estimate.yaw.sigma_deg, 0.0);
 }
 
 TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {

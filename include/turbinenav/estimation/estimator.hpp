@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "turbinenav/estimation/range.hpp"
+#include "turbinenav/estimation/rotor_shape_yaw.hpp"
 #include "turbinenav/estimation/tower_edges.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/estimation/yaw.hpp"
@@ -20,14 +21,22 @@ struct FrameEstimate {
   YawEstimate yaw;
   double blades_deg[3] = {NAN, NAN, NAN};  // image, from up, clockwise, ascending
   int blade_count = 0;
+  double blade_sigma_deg = NAN;  // each angle's uncertainty
   // The blade nearest the tower's upward direction, clockwise from it, in [0, 120).
   double rotor_phase_deg = NAN;
 };
 
 struct EstimatorParams {
   TowerEdgeParams tower_edges;
-  double hub_sigma_axes_px = 0.7;       // hub uncertainty when blade axes fixed it ...
-  double hub_sigma_lines_widths = 0.3;  // ... and when only the lines did, in tower widths
+  double hub_sigma_axes_px = 0.7;          // hub uncertainty when blade axes fixed it ...
+  double hub_sigma_lines_widths = 0.3;     // ... and when only the lines did, in tower widths
+  double blade_sigma_axes_deg = 1.0;       // a blade angle from its sub-pixel axis ...
+  double blade_sigma_groups_deg = 2.0;     // ... and from its Hough segments' mean
+  double rotor_shape_max_sigma_deg = 4.0;  // a blunter yaw from the rotor's shape is not used
+  // Errors the gap's own sigma does not see: the tower axis and the hub a pixel
+  // off, and a range some percent off, which scales sin(psi) with it.
+  double gap_model_sigma_deg = 1.0;
+  double gap_range_error = 0.1;
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).

@@ -1,10 +1,13 @@
 // Relative yaw from the hub-tower gap (the paper's eq. 4), signed as DESIGN.md
 // says: > 0 means the UAV must move to its right to reach the rotor axis.
 //
-// The rotor centre stands hub_offset in front of the tower's axis; seen at a
-// relative yaw psi it shows delta = f sin(psi) hub_offset / ((d - hub_offset
-// cos psi) cos^2 phi) pixels beside the axis (it is nearer than the tower by
-// hub_offset cos psi). Solved for psi by a few fixed-point steps from eq. 4.
+// The rotor centre stands hub_offset in front of the tower's axis. In the
+// triangle camera - rotor centre - tower axis the angle at the camera, gamma,
+// faces hub_offset and the angle pi - psi faces the range d to the tower, so
+// sin(gamma) = hub_offset sin(psi) / d: the paper's eq. 4, exact for d the
+// range to the tower (not to the rotor). Seen at angles phi_t and phi_r off
+// the optical axis the two stand f (tan phi_t - tan phi_r) = f sin(gamma) /
+// (cos phi_t cos phi_r) pixels apart.
 #pragma once
 
 #include <cmath>
@@ -20,8 +23,11 @@ namespace turbinenav {
 struct YawEstimate {
   double yaw_deg = NAN;
   double sigma_deg = NAN;
-  double delta_px = NAN;          // hub x minus the tower axis at the hub's row
+  double delta_px = NAN;  // hub x minus the tower axis at the hub's row (also without a range)
   const char* reason = "no-hub";  // "ok", "no-hub", "no-tower-axis", "no-distance", "out-of-domain"
+  // What measured it: the gap (eq. 4), the rotor's shape, or both combined.
+  enum class Source { kNone, kGap, kRotorShape, kBoth };
+  Source source = Source::kNone;
   bool ok() const { return std::isfinite(yaw_deg); }
 };
 
