@@ -11,18 +11,29 @@ namespace {
 void blade_orientation(const Detection& d, double roll_deg, const EstimatorParams& params,
                        FrameEstimate& e) {
   e.blade_count = 0;
-  // The blade axes are the sharper measure of direction; the groups serve otherwise.
-  const bool from_axes = d.axes.size() >= d.blades.size();
-  e.blade_sigma_deg = from_axes ? params.blade_sigma_axes_deg : params.blade_sigma_groups_deg;
-  if (from_axes) {
+  // The blade axes are the sharper measure of direction; each group (its Hough
+  // segments' mean) serves where no axis was fitted to it.
+  auto axis_deg = [](const BladeAxis& a) {
+    return wrap_deg(rad2deg(std::atan2(a.direction.x, -a.direction.y)));
+  };
+  bool all_axes = true;
+  if (d.axes.size() >= d.blades.size()) {
     for (const BladeAxis& a : d.axes)
-      if (e.blade_count < 3)
-        e.blades_deg[e.blade_count++] =
-            wrap_deg(rad2deg(std::atan2(a.direction.x, -a.direction.y)));
+      if (e.blade_count < 3) e.blades_deg[e.blade_count++] = axis_deg(a);
   } else {
-    for (const Blade& b : d.blades)
-      if (e.blade_count < 3) e.blades_deg[e.blade_count++] = b.angle_deg;
+    for (const Blade& b : d.blades) {
+      if (e.blade_count == 3) break;
+      double angle = b.angle_deg, nearest = params.axis_match_deg;
+      bool matched = false;
+      for (const BladeAxis& a : d.axes) {
+        const double apart = std::abs(std::remainder(axis_deg(a) - b.angle_deg, 360.0));
+        if (apart < nearest) nearest = apart, angle = axis_deg(a), matched = true;
+      }
+      all_axes = all_axes && matched;
+      e.blades_deg[e.blade_count++] = angle;
+    }
   }
+  e.blade_sigma_deg = all_axes ? params.blade_sigma_axes_deg : params.blade_sigma_groups_deg;
   std::sort(e.blades_deg, e.blades_deg + e.blade_count);
   if (e.blade_count == 0) return;
   const double up = wrap_deg(-roll_deg);
@@ -35,8 +46,9 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
 // The two yaws weighted by their uncertainties where they agree. The gap's
 // sigma is widened first by what its fit cannot see, so that at large |psi|
 // the shape weighs more and near 0 the gap does. Where they disagree one of
-// them is broken: the shape's fit can show it (three angles, two unknowns),
-// the gap's cannot, so a shape whose angles fit within their noise is kept.
+// them is broken: the shape's fit can show some of it (three angles, two
+// unknowns), the gap's none, so a shape whose angles fit within their noise
+// is kept.
 YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, double blade_sigma_deg,
                         const EstimatorParams& params) {
   if (!shape.ok()) return gap;

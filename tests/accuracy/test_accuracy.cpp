@@ -110,7 +110,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   std::printf("yaw from the gap alone %d, the rotor's shape alone %d, both combined %d\n",
               by_source[1], by_source[2], by_source[3]);
   // Issue 3's targets are medians of 5 % and 3 degrees. The gap alone gives
-  // 2.93 degrees here; with the rotor's shape 1.82.
+  // 2.93 degrees here; with the rotor's shape 1.92 (1.61 and 2.06 on seeds 99 and 2027).
   EXPECT_LE(range_median, 5.0);
   EXPECT_LE(yaw_median, 2.5);
   EXPECT_GE(by_source[3], by_source[1]);

@@ -32,6 +32,7 @@ struct EstimatorParams {
   double hub_sigma_lines_widths = 0.3;     // ... and when only the lines did, in tower widths
   double blade_sigma_axes_deg = 1.0;       // a blade angle from its sub-pixel axis ...
   double blade_sigma_groups_deg = 2.0;     // ... and from its Hough segments' mean
+  double axis_match_deg = 15.0;            // an axis this close to a group is that blade's
   double rotor_shape_max_sigma_deg = 4.0;  // a blunter yaw from the rotor's shape is not used
   // Errors the gap's own sigma does not see: the tower axis and the hub a pixel
   // off, and a range some percent off, which scales sin(psi) with it.
