@@ -26,10 +26,11 @@ struct Flight {
 }  // namespace
 
 TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
-  // Fewer in the sanitizers' run (TURBINENAV_CLOSED_LOOP_RUNS), which is 3x slower: the same
-  // starts, the first of them.
+  // TURBINENAV_CLOSED_LOOP_RUNS sets how many: fewer in the sanitizers' run, which is 3x
+  // slower; up to 50 (issue 3's count, 20 minutes here) outside CI. The first 12 starts are the
+  // same whatever the count.
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
-  const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 12) : 12;
+  const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 12;
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
