@@ -43,20 +43,12 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
   e.rotor_phase_deg = phase;
 }
 
-// The gap's sigma widened by what its fit cannot see: so widened, at large
-// |psi| the shape weighs more and near 0 the gap does, and the filters
-// downstream are not told a yaw is sharper than it is.
-void widen_gap_sigma(const EstimatorParams& params, YawEstimate& gap) {
-  if (!gap.ok()) return;
-  const double range_part =
-      rad2deg(params.gap_range_error * std::abs(std::tan(deg2rad(gap.yaw_deg))));
-  gap.sigma_deg = std::hypot(gap.sigma_deg, std::hypot(params.gap_model_sigma_deg, range_part));
-}
-
-// The two yaws weighted by their uncertainties where they agree. Where they
-// disagree one of them is broken: the shape's fit can show some of it (three
-// angles, two unknowns), the gap's none, so a shape whose angles fit within
-// their noise is kept.
+// The two yaws weighted by their uncertainties where they agree. The gap's
+// sigma is widened first by what its fit cannot see, so that at large |psi|
+// the shape weighs more and near 0 the gap does. Where they disagree one of
+// them is broken: the shape's fit can show some of it (three angles, two
+// unknowns), the gap's none, so a shape whose angles fit within their noise
+// is kept.
 YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, double blade_sigma_deg,
                         const EstimatorParams& params) {
   if (!shape.ok()) return gap;
@@ -75,11 +67,15 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
     if (sharp && std::strcmp(gap.reason, "no-distance") == 0) take_shape();
     return y;
   }
-  if (std::abs(gap.yaw_deg - shape.yaw_deg) > 3.0 * std::hypot(gap.sigma_deg, shape.sigma_deg)) {
+  const double range_part =
+      rad2deg(params.gap_range_error * std::abs(std::tan(deg2rad(gap.yaw_deg))));
+  const double gap_sigma =
+      std::hypot(gap.sigma_deg, std::hypot(params.gap_model_sigma_deg, range_part));
+  if (std::abs(gap.yaw_deg - shape.yaw_deg) > 3.0 * std::hypot(gap_sigma, shape.sigma_deg)) {
     if (sharp && shape.rms_deg <= blade_sigma_deg) take_shape();
     return y;
   }
-  const double w_gap = 1.0 / (gap.sigma_deg * gap.sigma_deg);
+  const double w_gap = 1.0 / (gap_sigma * gap_sigma);
   const double w_shape = 1.0 / (shape.sigma_deg * shape.sigma_deg);
   y.yaw_deg = (w_gap * gap.yaw_deg + w_shape * shape.yaw_deg) / (w_gap + w_shape);
   y.sigma_deg = 1.0 / std::sqrt(w_gap + w_shape);
@@ -102,7 +98,6 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
         d.axes.size() >= 2 ? params.hub_sigma_axes_px : params.hub_sigma_lines_widths * d.scale_px;
     e.yaw = relative_yaw(d.hub, hub_sigma, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);
-    widen_gap_sigma(params, e.yaw);
     blade_orientation(d, roll_deg, params, e);
     // The shape gives |psi|; its sign is the gap's, which needs no range.
     if (e.blade_count == 3 && std::isfinite(e.yaw.delta_px) && e.yaw.delta_px != 0.0) {
