@@ -47,6 +47,17 @@ EdgeLine truth_line(const std::vector<float>& columns, int from, int to) {
   return l;
 }
 
+// Both edges through the truth's outline, from a little below the tower's top to the bottom.
+TowerEdges truth_edges(const GroundTruth& gt, int height) {
+  TowerEdges edges;
+  const int from = static_cast<int>(gt.tower_top_px.y()) + 5, to = height - 1;
+  edges.left = truth_line(gt.tower_left_x, from, to);
+  edges.right = truth_line(gt.tower_right_x, from, to);
+  edges.y_from = from;
+  edges.y_to = to;
+  return edges;
+}
+
 }  // namespace
 
 TEST(Estimation, TowerEdgesAreFittedToSubPixel) {
@@ -67,12 +78,8 @@ TEST(Estimation, RangeFromTheTrueOutlineIsExactWithTheTaperModel) {
   for (double distance : {20.0, 45.0, 80.0}) {
     const SceneSpec s = easy_view(distance, 25.0);
     const GroundTruth gt = compute_ground_truth(s);
-    TowerEdges edges;
-    const int from = static_cast<int>(gt.tower_top_px.y()) + 5, to = s.intrinsics.height - 1;
-    edges.left = truth_line(gt.tower_left_x, from, to);
-    edges.right = truth_line(gt.tower_right_x, from, to);
-    edges.y_from = from;
-    edges.y_to = to;
+    const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
+    const int to = static_cast<int>(edges.y_to);
     const RangeEstimate r = range_from_tower(edges, gt.tower_top_px.y(), s.pose.pitch_deg,
                                              s.intrinsics, s.turbine.data_sheet());
     ASSERT_TRUE(r.ok());
@@ -90,12 +97,7 @@ TEST(Estimation, YawFromTheTrueGapAndRangeIsExact) {
     for (double yaw : {-45.0, -20.0, 10.0, 40.0}) {
       const SceneSpec s = easy_view(distance, yaw);
       const GroundTruth gt = compute_ground_truth(s);
-      TowerEdges edges;
-      const int from = static_cast<int>(gt.tower_top_px.y()) + 5, to = s.intrinsics.height - 1;
-      edges.left = truth_line(gt.tower_left_x, from, to);
-      edges.right = truth_line(gt.tower_right_x, from, to);
-      edges.y_from = from;
-      edges.y_to = to;
+      const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
       const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
       const YawEstimate y = relative_yaw(hub, 0.5, edges, gt.distance_tower_m, 0.5, s.intrinsics,
                                          s.turbine.data_sheet());
