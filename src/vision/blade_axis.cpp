@@ -104,38 +104,51 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   }
   if (n < p.min_stations) return false;
 
-  // Line centre(t) = c0 + c1 t through the midpoints, refitted without outliers.
+  // Line centre(t) = c0 + c1 t through the midpoints. Near the hub a profile can
+  // bracket the tower or the nacelle instead of the blade, so the line is the one
+  // through two stations that most others agree with, refitted to those.
+  // Only lines along the blade it was started on count (the axis may turn by max_turn_deg).
+  const double max_slope = std::tan(p.max_turn_deg * CV_PI / 180.0);
   std::array<char, kMaxStations> use;
-  use.fill(1);
+  use.fill(0);
+  int best_inliers = 0;
+  double best_ss = INFINITY;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double slope_ij = (found[j].centre - found[i].centre) / (found[j].t - found[i].t);
+      if (std::abs(slope_ij) > max_slope) continue;
+      const auto miss = [&](int m) {
+        return std::abs(found[m].centre - found[i].centre - slope_ij * (found[m].t - found[i].t));
+      };
+      int inliers = 0;
+      double ss = 0.0;
+      for (int m = 0; m < n; ++m) {
+        const double r = miss(m);
+        if (r <= p.max_residual_px) ++inliers, ss += r * r;
+      }
+      if (inliers < best_inliers || (inliers == best_inliers && ss >= best_ss)) continue;
+      best_inliers = inliers;
+      best_ss = ss;
+      for (int m = 0; m < n; ++m)
+        use[m] = miss(m) <= p.max_residual_px;
+    }
+  }
+  if (best_inliers < p.min_stations) return false;
   double c0 = 0.0, c1 = 0.0;
-  int used = 0;
-  for (int round = 0; round < n; ++round) {
+  {
     double st = 0, sc = 0, stt = 0, stc = 0;
-    used = 0;
     for (int i = 0; i < n; ++i) {
       if (!use[i]) continue;
       st += found[i].t, sc += found[i].centre, stt += found[i].t * found[i].t;
       stc += found[i].t * found[i].centre;
-      ++used;
     }
-    if (used < p.min_stations) return false;
-    const double den = used * stt - st * st;
+    const double den = best_inliers * stt - st * st;
     if (std::abs(den) < 1e-9) return false;
-    c1 = (used * stc - st * sc) / den;
-    c0 = (sc - c1 * st) / used;
-    // Drop the worst station beyond the tolerance, one at a time.
-    int worst = -1;
-    double worst_r = p.max_residual_px;
-    for (int i = 0; i < n; ++i) {
-      if (!use[i]) continue;
-      const double r = std::abs(found[i].centre - (c0 + c1 * found[i].t));
-      if (r > worst_r) worst_r = r, worst = i;
-    }
-    if (worst < 0) break;
-    use[worst] = 0;
+    c1 = (best_inliers * stc - st * sc) / den;
+    c0 = (sc - c1 * st) / best_inliers;
   }
+  int used = 0;
   double ss = 0.0, chord = 0.0;
-  used = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
     const double r = found[i].centre - (c0 + c1 * found[i].t);
@@ -146,8 +159,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   if (used < p.min_stations) return false;
   axis.rms_px = std::sqrt(ss / used);
   if (axis.rms_px > p.max_residual_px) return false;
-  // The fitted axis must run along the blade it was started on.
-  if (std::abs(c1) > std::tan(p.max_turn_deg * CV_PI / 180.0)) return false;
+  if (std::abs(c1) > max_slope) return false;
   axis.point = hub + normal * c0;
   const cv::Point2d d = dir + normal * c1;
   axis.direction = d * (1.0 / std::hypot(d.x, d.y));

@@ -38,6 +38,8 @@ const char* to_string(DetectFailure failure) {
       return "no-upper-blade";
     case DetectFailure::kBladesWithoutChord:
       return "blades-without-chord";
+    case DetectFailure::kBladesWithoutBody:
+      return "blades-without-body";
     case DetectFailure::kNoHubBody:
       return "no-hub-body";
     case DetectFailure::kNoHub:
@@ -56,6 +58,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.rejected_blades.clear();
   r.intersections = {};
   r.axes.clear();
+  r.blade_bodies = 0;
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
   r.times = {};
@@ -206,6 +209,11 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
     r.failure = DetectFailure::kNoHub;
     return false;
   }
+  if (params_.refine_with_axes && r.blade_bodies < params_.min_blade_bodies) {
+    r.failure = DetectFailure::kBladesWithoutBody;
+    r.axes.clear();
+    return false;
+  }
   if (r.axes.size() >= 2) {
     double chord = 0.0;
     for (const BladeAxis& a : r.axes)
@@ -235,6 +243,7 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
   const double max_miss =
       std::max(params_.axes_min_miss_px, params_.axes_max_miss_widths * r.scale_px);
   const double down = wrap_deg(180.0 - roll_deg);
+  r.blade_bodies = 0;
   directions_.clear();
   for (const Blade& b : r.blades)
     directions_.push_back(b.angle_deg);
@@ -253,9 +262,9 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
   int best_stations = 0;
   for (int s = 0; s < (have_prior ? 2 : 1); ++s) {
     cv::Point2d hub = seeds[s];
-    bool refined_once = false;
+    bool refined_once = false, moved_onto_axis = false;
     // Twice: a better hub places the profiles better.
-    for (int round = 0; round < 2; ++round) {
+    for (int round = 0, rounds = 2; round < rounds; ++round) {
       axes_.clear();
       for (double angle : directions_) {
         // In front of the tower a blade's edges are lost among the tower's own.
@@ -264,8 +273,19 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
         if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
           axes_.push_back(axis);
       }
+      r.blade_bodies = std::max(r.blade_bodies, static_cast<int>(axes_.size()));
       cv::Point2d refined;
-      if (!intersect_axes(axes_, refined, max_miss)) break;
+      if (!intersect_axes(axes_, refined, max_miss)) {
+        // One blade fitted: the hub is on its axis. From there the profiles
+        // across the other blades (placed off them by a hub several pixels
+        // out) may find their edges.
+        if (axes_.size() != 1 || moved_onto_axis) break;
+        const BladeAxis& only = axes_.front();
+        hub = only.point + only.direction * (hub - only.point).dot(only.direction);
+        moved_onto_axis = true;
+        ++rounds;
+        continue;
+      }
       if (std::hypot(refined.x - line_hub.x, refined.y - line_hub.y) > max_shift) break;
       hub = refined;
       refined_once = true;

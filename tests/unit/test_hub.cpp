@@ -100,6 +100,34 @@ TEST(Hub, BladeAxisFitIsSubPixelOnADrawnBlade) {
   EXPECT_NEAR(crossing.y, hub.y, 0.25);
 }
 
+TEST(Hub, BladeAxisFitIgnoresProfilesThatBracketSomethingElse) {
+  // Near the hub something brighter beside a dull blade (the nacelle's flank,
+  // the tower): there the profiles across the blade bracket it instead; out on
+  // the blade they find the blade's own edges.
+  cv::Mat img(270, 480, CV_8UC1, cv::Scalar(60));
+  const cv::Point2d hub(240.3, 120.7);
+  const double a = 150.0 * CV_PI / 180.0;
+  const cv::Point2d d(std::sin(a), -std::cos(a)), n(-d.y, d.x);
+  const auto fill = [&img](std::initializer_list<cv::Point2d> corners, double grey) {
+    std::vector<cv::Point> poly;
+    for (const cv::Point2d& p : corners)
+      poly.emplace_back(static_cast<int>(std::lround(p.x * 256)),
+                        static_cast<int>(std::lround(p.y * 256)));
+    cv::fillConvexPoly(img, poly, cv::Scalar(grey), cv::LINE_AA, 8);
+  };
+  fill({hub + n * 9.0, hub + d * 200.0 + n * 3.0, hub + d * 200.0 - n * 3.0, hub - n * 9.0}, 110);
+  fill({hub + d * 8.0 + n * 12.0, hub + d * 28.0 + n * 12.0, hub + d * 28.0 + n * 20.0,
+        hub + d * 8.0 + n * 20.0},
+       250);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  BladeAxis axis;
+  ASSERT_TRUE(fit_blade_axis(img, hub + cv::Point2d(1, -1), 151.0, 12.0, BladeAxisParams{}, axis));
+  EXPECT_LT(axis.rms_px, 0.3);
+  EXPECT_LT(std::abs(axis.direction.x * d.y - axis.direction.y * d.x),
+            std::sin(0.5 * CV_PI / 180.0));
+  EXPECT_LT(std::abs(n.dot(axis.point - hub)), 0.3);
+}
+
 TEST(Hub, FoundOnClearViewsWithAMedianUnderTwoPixels) {
   std::vector<double> errors;
   for (double distance : {40.0, 55.0, 70.0}) {

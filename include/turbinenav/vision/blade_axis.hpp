@@ -14,7 +14,7 @@ struct BladeAxisParams {
   double first_station_widths = 1.1;  // stations from this far out from the hub ...
   double last_station_widths = 4.0;   // ... to this far, in tower widths
   int stations = 14;
-  double half_span_widths = 1.3;   // profile half-length across the blade
+  double half_span_widths = 2.0;   // profile half-length across the blade
   double min_edge_contrast = 2.5;  // grey levels per pixel a blade edge must reach
   double max_residual_px = 1.5;    // stations farther from the fitted axis are dropped
   int min_stations = 4;

@@ -39,6 +39,9 @@ struct DetectorParams {
   // Blades are bodies as wide as the tower near the hub, not lines: blade axes
   // whose mean chord is under this many tower widths are wires or edges.
   double min_chord_widths = 0.5;
+  // Lines alone meet by chance among wires, braces and building edges: a hub
+  // needs this many blades whose two edges were found on profiles across them.
+  int min_blade_bodies = 2;
   HubBodyParams hub_body;
   bool require_hub_body = true;
   int min_blades = 2;
@@ -58,6 +61,7 @@ enum class DetectFailure {
   kTooFewBlades,
   kBladesInconsistent,
   kNoUpperBlade,
+  kBladesWithoutBody,
   kBladesWithoutChord,
   kNoHubBody,
   kNoHub
@@ -88,6 +92,7 @@ struct Detection {
   std::vector<Blade> rejected_blades;
   HubIntersections intersections;
   std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
+  int blade_bodies = 0;         // most blades an axis was fitted to, from any seed
   cv::Point2f hub{NAN, NAN};
   cv::Rect window;      // the part of the frame searched ...
   cv::Size window_of;   // ... and the frame's size
