@@ -13,21 +13,22 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
   e.blade_count = 0;
   // The blade axes are the sharper measure of direction; each group (its Hough
   // segments' mean) serves where no axis was fitted to it.
-  auto axis_deg = [](const BladeAxis& a) {
-    return wrap_deg(rad2deg(std::atan2(a.direction.x, -a.direction.y)));
-  };
+  double axis_deg[3];
+  const int axes = static_cast<int>(std::min<size_t>(d.axes.size(), 3));
+  for (int i = 0; i < axes; ++i)
+    axis_deg[i] = wrap_deg(rad2deg(std::atan2(d.axes[i].direction.x, -d.axes[i].direction.y)));
   bool all_axes = true;
   if (d.axes.size() >= d.blades.size()) {
-    for (const BladeAxis& a : d.axes)
-      if (e.blade_count < 3) e.blades_deg[e.blade_count++] = axis_deg(a);
+    for (int i = 0; i < axes; ++i)
+      e.blades_deg[e.blade_count++] = axis_deg[i];
   } else {
     for (const Blade& b : d.blades) {
       if (e.blade_count == 3) break;
       double angle = b.angle_deg, nearest = params.axis_match_deg;
       bool matched = false;
-      for (const BladeAxis& a : d.axes) {
-        const double apart = std::abs(std::remainder(axis_deg(a) - b.angle_deg, 360.0));
-        if (apart < nearest) nearest = apart, angle = axis_deg(a), matched = true;
+      for (int i = 0; i < axes; ++i) {
+        const double apart = angle_between_deg(axis_deg[i], b.angle_deg);
+        if (apart < nearest) nearest = apart, angle = axis_deg[i], matched = true;
       }
       all_axes = all_axes && matched;
       e.blades_deg[e.blade_count++] = angle;

@@ -127,10 +127,11 @@ RotorShapeYaw yaw_from_rotor_shape(const double blades_deg[3], cv::Point2f hub, 
   Pose level;
   level.pitch_deg = pitch_deg;
   level.roll_deg = roll_deg;
+  const Camera view_from(camera, level);
+  const Eigen::Vector3d ray_world = view_from.ray(hub.x, hub.y);
   View v;
-  v.r_cw = Camera(camera, level).world_to_camera();
-  v.ray = Eigen::Vector3d((hub.x - camera.cx) / camera.fx, (hub.y - camera.cy) / camera.fy, 1.0);
-  const Eigen::Vector3d ray_world = v.r_cw.transpose() * v.ray;
+  v.r_cw = view_from.world_to_camera();
+  v.ray = v.r_cw * ray_world;
   v.to_eye = -Eigen::Vector2d(ray_world.x(), ray_world.y()).normalized();
 
   // The cost has a single broad basin per side once the phase is profiled
