@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
           "frame %3zu | truth %5.1f m %+5.1f deg | hub error %5.2f px | range %5.1f m, "
           "yaw %+6.1f deg (%s) | blades %zu | %.2f ms\n",
           i, truth.distance_tower_m, truth.yaw_deg, err, e.range.distance_m, e.yaw.yaw_deg,
-          e.yaw.reason, d.blades.size(), ms);
+          e.yaw.reason(), d.blades.size(), ms);
     } else {
       std::printf("frame %3zu | truth %5.1f m %+5.1f deg | no hub (%s) | %.2f ms\n", i,
                   truth.distance_tower_m, truth.yaw_deg, to_string(d.failure), ms);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace turbinenav {
 
@@ -59,13 +58,13 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
   auto take_shape = [&] {
     y.yaw_deg = shape.yaw_deg;
     y.sigma_deg = shape.sigma_deg;
-    y.reason = "ok";
+    y.status = YawEstimate::Status::kOk;
     y.source = YawEstimate::Source::kRotorShape;
   };
   // A gap outside asin's domain says the tower, the hub or the range is wrong:
   // no yaw then. Only a gap without a range leaves the shape alone to speak.
   if (!gap.ok()) {
-    if (sharp && std::strcmp(gap.reason, "no-distance") == 0) take_shape();
+    if (sharp && gap.status == YawEstimate::Status::kNoDistance) take_shape();
     return y;
   }
   const double range_part =

@@ -2,19 +2,35 @@
 
 namespace turbinenav {
 
+const char* YawEstimate::reason() const {
+  switch (status) {
+    case Status::kOk:
+      return "ok";
+    case Status::kNoHub:
+      return "no-hub";
+    case Status::kNoTowerAxis:
+      return "no-tower-axis";
+    case Status::kNoDistance:
+      return "no-distance";
+    case Status::kOutOfDomain:
+      return "out-of-domain";
+  }
+  return "?";
+}
+
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,
                          const TurbineModel& turbine) {
   YawEstimate y;
   if (!std::isfinite(hub.x) || !std::isfinite(hub.y)) return y;
   if (!edges.ok()) {
-    y.reason = "no-tower-axis";
+    y.status = YawEstimate::Status::kNoTowerAxis;
     return y;
   }
   // The gap's sign is known without a range: the rotor shape's fit needs it.
   y.delta_px = hub.x - edges.axis_at(hub.y);
   if (!(distance_m > turbine.hub_offset)) {
-    y.reason = "no-distance";
+    y.status = YawEstimate::Status::kNoDistance;
     return y;
   }
   const double phi_tower = std::atan((edges.axis_at(hub.y) - camera.cx) / camera.fx);
@@ -25,7 +41,7 @@ YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges&
   const double s = y.delta_px * distance_m / gap_scale;
   // Outside asin's domain the gap is not a rotor's: no yaw, rather than a clamped one.
   if (!(std::abs(s) <= 1.0)) {
-    y.reason = "out-of-domain";
+    y.status = YawEstimate::Status::kOutOfDomain;
     return y;
   }
   const double psi = std::asin(s);
@@ -38,7 +54,7 @@ YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges&
   const double sigma = std::hypot(
       d_delta * sigma_delta, std::isfinite(distance_sigma_m) ? d_range * distance_sigma_m : 0.0);
   y.sigma_deg = rad2deg(sigma);
-  y.reason = "ok";
+  y.status = YawEstimate::Status::kOk;
   y.source = YawEstimate::Source::kGap;
   return y;
 }

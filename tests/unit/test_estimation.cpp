@@ -127,7 +127,7 @@ TEST(Estimation, RangeAndYawOnOvercastViews) {
       yaw_errors.push_back(yaw_error);
       if (range_error > 0.05 || yaw_error > 6.0)
         std::printf("%2.0f m %+3.0f deg: range %.1f %% (%s), yaw %.1f deg (%s)\n", distance, yaw,
-                    100 * range_error, e.range.reason, yaw_error, e.yaw.reason);
+                    100 * range_error, e.range.reason, yaw_error, e.yaw.reason());
       if (e.yaw.ok()) {
         EXPECT_GT(e.yaw.sigma_deg, 0.0);
       }
@@ -178,12 +178,13 @@ TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {
   // 150 px beside the tower at 50 m would need the hub 18 m off the axis: no rotor does that.
   const YawEstimate y = relative_yaw({360.f, 100.f}, 1.0, edges, 50.0, 0.5, k, model);
   EXPECT_FALSE(y.ok());
-  EXPECT_STREQ(y.reason, "out-of-domain");
+  EXPECT_EQ(y.status, YawEstimate::Status::kOutOfDomain);
+  EXPECT_STREQ(y.reason(), "out-of-domain");
   EXPECT_TRUE(std::isnan(y.yaw_deg));
   const YawEstimate none = relative_yaw({NAN, NAN}, 1.0, edges, 50.0, 0.5, k, model);
-  EXPECT_STREQ(none.reason, "no-hub");
+  EXPECT_EQ(none.status, YawEstimate::Status::kNoHub);
   const YawEstimate no_range = relative_yaw({215.f, 100.f}, 1.0, edges, NAN, NAN, k, model);
-  EXPECT_STREQ(no_range.reason, "no-distance");
+  EXPECT_EQ(no_range.status, YawEstimate::Status::kNoDistance);
 }
 
 TEST(Estimation, RotorPhaseIsMeasuredFromTheTowersUp) {

@@ -24,7 +24,10 @@ struct YawEstimate {
   double yaw_deg = NAN;
   double sigma_deg = NAN;
   double delta_px = NAN;  // hub x minus the tower axis at the hub's row (also without a range)
-  const char* reason = "no-hub";  // "ok", "no-hub", "no-tower-axis", "no-distance", "out-of-domain"
+  // Why there is no yaw (kOk when measured).
+  enum class Status { kOk, kNoHub, kNoTowerAxis, kNoDistance, kOutOfDomain };
+  Status status = Status::kNoHub;
+  const char* reason() const;  // "ok", "no-hub", "no-tower-axis", "no-distance", "out-of-domain"
   // What measured it: the gap (eq. 4), the rotor's shape, or both combined.
   enum class Source { kNone, kGap, kRotorShape, kBoth };
   Source source = Source::kNone;
