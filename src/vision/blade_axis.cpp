@@ -109,54 +109,46 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   // through two stations that most others agree with, refitted to those.
   // Only lines along the blade it was started on count (the axis may turn by max_turn_deg).
   const double max_slope = std::tan(p.max_turn_deg * CV_PI / 180.0);
-  std::array<char, kMaxStations> use;
-  use.fill(0);
-  int best_inliers = 0;
-  double best_ss = INFINITY;
+  int best_i = -1, used = 0;
+  double best_slope = 0.0, best_ss = INFINITY;
+  const auto miss = [&](int m, int i, double slope) {
+    return std::abs(found[m].centre - found[i].centre - slope * (found[m].t - found[i].t));
+  };
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      const double slope_ij = (found[j].centre - found[i].centre) / (found[j].t - found[i].t);
-      if (std::abs(slope_ij) > max_slope) continue;
-      const auto miss = [&](int m) {
-        return std::abs(found[m].centre - found[i].centre - slope_ij * (found[m].t - found[i].t));
-      };
+      const double slope = (found[j].centre - found[i].centre) / (found[j].t - found[i].t);
+      if (std::abs(slope) > max_slope) continue;
       int inliers = 0;
       double ss = 0.0;
       for (int m = 0; m < n; ++m) {
-        const double r = miss(m);
+        const double r = miss(m, i, slope);
         if (r <= p.max_residual_px) ++inliers, ss += r * r;
       }
-      if (inliers < best_inliers || (inliers == best_inliers && ss >= best_ss)) continue;
-      best_inliers = inliers;
-      best_ss = ss;
-      for (int m = 0; m < n; ++m)
-        use[m] = miss(m) <= p.max_residual_px;
+      if (inliers < used || (inliers == used && ss >= best_ss)) continue;
+      used = inliers, best_ss = ss, best_i = i, best_slope = slope;
     }
   }
-  if (best_inliers < p.min_stations) return false;
-  double c0 = 0.0, c1 = 0.0;
-  {
-    double st = 0, sc = 0, stt = 0, stc = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!use[i]) continue;
-      st += found[i].t, sc += found[i].centre, stt += found[i].t * found[i].t;
-      stc += found[i].t * found[i].centre;
-    }
-    const double den = best_inliers * stt - st * st;
-    if (std::abs(den) < 1e-9) return false;
-    c1 = (best_inliers * stc - st * sc) / den;
-    c0 = (sc - c1 * st) / best_inliers;
+  if (used < p.min_stations) return false;
+  std::array<char, kMaxStations> use;
+  for (int m = 0; m < n; ++m)
+    use[m] = miss(m, best_i, best_slope) <= p.max_residual_px;
+  double st = 0, sc = 0, stt = 0, stc = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!use[i]) continue;
+    st += found[i].t, sc += found[i].centre, stt += found[i].t * found[i].t;
+    stc += found[i].t * found[i].centre;
   }
-  int used = 0;
+  const double den = used * stt - st * st;
+  if (std::abs(den) < 1e-9) return false;
+  const double c1 = (used * stc - st * sc) / den;
+  const double c0 = (sc - c1 * st) / used;
   double ss = 0.0, chord = 0.0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
     const double r = found[i].centre - (c0 + c1 * found[i].t);
     ss += r * r;
     chord += found[i].chord;
-    ++used;
   }
-  if (used < p.min_stations) return false;
   axis.rms_px = std::sqrt(ss / used);
   if (axis.rms_px > p.max_residual_px) return false;
   if (std::abs(c1) > max_slope) return false;
