@@ -45,6 +45,7 @@ core_sources = files(
   'sim/closed_loop.cpp',
   'sim/simulated_autopilot.cpp',
   'sim/vehicle.cpp',
+  'tracking/camera_turn.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/scalar_filter.cpp',
 )

@@ -16,10 +16,12 @@
  * as JSON Lines, one flushed line per frame. `overlay=true` draws the result
  * into the video in its own format.
  *
- * A custom upstream event "turbinenav-attitude" (roll, pitch in degrees; sent
- * by mavlinksink from the autopilot's ATTITUDE) gives the vehicle's attitude;
- * `roll` and `pitch` are the camera's mount angles added to it, and
- * `gimbal=true` ignores the vehicle's attitude (a levelling gimbal).
+ * A custom upstream event "turbinenav-attitude" (roll, pitch in degrees, yaw
+ * rate in degrees per second; sent by mavlinksink from the autopilot's
+ * ATTITUDE) gives the vehicle's attitude; `roll` and `pitch` are the camera's
+ * mount angles added to it, and `gimbal=true` ignores the vehicle's roll and
+ * pitch (a levelling gimbal). The yaw rate lets the hub track follow the
+ * camera's own turns; without it they read as motion of the hub.
  *
  * ## Example launch lines
  * |[
@@ -82,6 +84,7 @@ struct NavState {
   ElementSettings settings;
   bool settings_changed = true;
   double vehicle_roll_deg = 0.0, vehicle_pitch_deg = 0.0;
+  double vehicle_yaw_rate_dps = NAN;
   gint64 attitude_us = 0;  // monotonic time of the last attitude event; 0 = none yet
 
   ElementSettings active;
@@ -206,8 +209,11 @@ static gboolean ensure_telemetry(GstTurbineNav* self) {
   return TRUE;
 }
 
-/* Takes the user's latest settings; returns the camera roll and pitch for this frame. */
-static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_deg) {
+/* Takes the user's latest settings; returns the camera roll, pitch and yaw rate (NaN unknown)
+ * for this frame. A levelling gimbal holds roll and pitch, but the camera still turns with
+ * the vehicle. */
+static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_deg,
+                          double& yaw_rate_dps) {
   NavState& st = *self->state;
   bool stale = false;
   GST_OBJECT_LOCK(self);
@@ -218,14 +224,16 @@ static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_d
   }
   roll_deg = st.active.mount_roll_deg;
   pitch_deg = st.active.mount_pitch_deg;
-  if (!st.active.gimbal && st.attitude_us != 0) {
+  yaw_rate_dps = NAN;
+  if (st.attitude_us != 0) {
     const double age_s = (g_get_monotonic_time() - st.attitude_us) / 1e6;
-    if (age_s <= st.active.attitude_timeout_s) {
+    const bool recent = age_s <= st.active.attitude_timeout_s;
+    if (recent) yaw_rate_dps = st.vehicle_yaw_rate_dps;
+    if (!st.active.gimbal && recent) {
       roll_deg += st.vehicle_roll_deg;
       pitch_deg += st.vehicle_pitch_deg;
-    } else {
-      stale = true;
     }
+    stale = !st.active.gimbal && !recent;
   }
   GST_OBJECT_UNLOCK(self);
   if (stale && !st.warned_stale_attitude)
@@ -369,8 +377,8 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   NavState& st = *self->state;
   const auto start = std::chrono::steady_clock::now();
 
-  double roll_deg = 0.0, pitch_deg = 0.0;
-  take_settings(self, roll_deg, pitch_deg);
+  double roll_deg = 0.0, pitch_deg = 0.0, yaw_rate_dps = NAN;
+  take_settings(self, roll_deg, pitch_deg, yaw_rate_dps);
   if (!ensure_telemetry(self)) return GST_FLOW_ERROR;
 
   PixelFormat format;
@@ -397,7 +405,7 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   const cv::Mat grey = grey_view(
       format, width, height, static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)),
       GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch);
-  const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera);
+  const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps);
 
   if (st.active.overlay && st.frame_writable) {
     std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
@@ -519,12 +527,14 @@ static gboolean gst_turbine_nav_sink_event(GstBaseTransform* trans, GstEvent* ev
 
 static gboolean gst_turbine_nav_src_event(GstBaseTransform* trans, GstEvent* event) {
   GstTurbineNav* self = GST_TURBINE_NAV(trans);
-  gdouble roll = 0.0, pitch = 0.0;
-  if (gst_turbine_nav_attitude_event_parse(event, &roll, &pitch)) {
-    GST_LOG_OBJECT(self, "vehicle attitude roll %.2f pitch %.2f", roll, pitch);
+  gdouble roll = 0.0, pitch = 0.0, yaw_rate = NAN;
+  if (gst_turbine_nav_attitude_event_parse(event, &roll, &pitch, &yaw_rate)) {
+    GST_LOG_OBJECT(self, "vehicle attitude roll %.2f pitch %.2f yaw rate %.2f", roll, pitch,
+                   yaw_rate);
     GST_OBJECT_LOCK(self);
     self->state->vehicle_roll_deg = roll;
     self->state->vehicle_pitch_deg = pitch;
+    self->state->vehicle_yaw_rate_dps = yaw_rate;
     self->state->attitude_us = g_get_monotonic_time();
     GST_OBJECT_UNLOCK(self);
     gst_event_unref(event);

@@ -12,12 +12,16 @@ G_BEGIN_DECLS
 /* Name of the custom upstream event's structure. */
 #define GST_TURBINE_NAV_ATTITUDE_EVENT_NAME "turbinenav-attitude"
 
-/* Roll positive = right side down, pitch positive = nose up, degrees. */
-GstEvent* gst_turbine_nav_attitude_event_new(gdouble roll_deg, gdouble pitch_deg);
+/* Roll positive = right side down, pitch positive = nose up, degrees; the yaw
+ * rate (the gyro's, degrees per second, positive turning right) lets the hub
+ * track follow the camera's own turns: NAN when the autopilot did not give it. */
+GstEvent* gst_turbine_nav_attitude_event_new(gdouble roll_deg, gdouble pitch_deg,
+                                             gdouble yaw_rate_dps);
 
-/* TRUE, with the angles, when `event` is an attitude event. */
+/* TRUE, with the angles, when `event` is an attitude event; `yaw_rate_dps` is
+ * NAN when the event has none. Any out-pointer may be NULL. */
 gboolean gst_turbine_nav_attitude_event_parse(GstEvent* event, gdouble* roll_deg,
-                                              gdouble* pitch_deg);
+                                              gdouble* pitch_deg, gdouble* yaw_rate_dps);
 
 G_END_DECLS
 

@@ -143,6 +143,7 @@ void AutopilotSession::receive(const std::uint8_t* data, std::size_t n, double n
         SessionEvent e(SessionEvent::Kind::kAttitude);
         e.roll_deg = rad2deg(a.roll);
         e.pitch_deg = rad2deg(a.pitch);
+        if (std::isfinite(a.yawspeed)) e.yaw_rate_dps = rad2deg(a.yawspeed);
         if (std::isfinite(e.roll_deg) && std::isfinite(e.pitch_deg)) events_.push_back(e);
         break;
       }

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "turbinenav/tracking/camera_turn.hpp"
+
 namespace turbinenav {
 
 Navigator::Navigator(const NavigatorParams& params)
@@ -32,10 +34,12 @@ void Navigator::reset() {
   estimate_ = FrameEstimate{};
   frame_ = NavFrame{};
   frames_since_full_search_ = 0;
+  last_time_s_ = last_yaw_rate_dps_ = NAN;
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
-                                   double pitch_deg, const Intrinsics& camera) {
+                                   double pitch_deg, const Intrinsics& camera,
+                                   double yaw_rate_dps) {
   const cv::Mat* work = &grey;
   Intrinsics work_camera = camera;
   scale_ = WorkScale{};
@@ -51,6 +55,20 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
       scale_ = WorkScale{f};
     }
   }
+
+  // A turn of the camera since the last frame moved the hub in the image by
+  // f * turn: the track must follow it, or it rejects the hub where it now is.
+  if (std::isfinite(yaw_rate_dps) && time_s > last_time_s_) {
+    const double mean_rate = std::isfinite(last_yaw_rate_dps_)
+                                 ? 0.5 * (yaw_rate_dps + last_yaw_rate_dps_)
+                                 : yaw_rate_dps;
+    const Eigen::Vector2d p = tracker_.position();
+    tracker_.move_by(
+        pixel_after_turn(work_camera, roll_deg, pitch_deg, mean_rate * (time_s - last_time_s_), p) -
+        p);
+  }
+  last_time_s_ = time_s;
+  last_yaw_rate_dps_ = yaw_rate_dps;
 
   SearchHint hint;
   if (tracker_.measured()) {

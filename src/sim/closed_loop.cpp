@@ -56,8 +56,8 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     spec.seed = seed * 100003 + static_cast<std::uint64_t>(result.frames);
     renderer.render(spec, bgr, &truth);
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    const NavFrame& f =
-        navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg, spec.intrinsics);
+    const NavFrame& f = navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg,
+                                          spec.intrinsics, vehicle.yaw_rate_dps());
     const Command cmd = f.command;
     vehicle.command(t, cmd);
 

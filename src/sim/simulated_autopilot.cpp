@@ -67,6 +67,7 @@ void SimulatedAutopilot::emit(double time_s, std::vector<std::uint8_t>& out) {
   a.roll = static_cast<float>(deg2rad(p.roll_deg));
   a.pitch = static_cast<float>(deg2rad(p.pitch_deg));
   a.yaw = static_cast<float>(deg2rad(p.heading_deg));
+  a.yawspeed = static_cast<float>(deg2rad(vehicle_.yaw_rate_dps()));
   encoder_.encode(a, out);
   if (refusal_pending_) {
     StatusText t;

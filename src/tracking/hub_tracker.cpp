@@ -27,6 +27,10 @@ void HubTracker::reset() {
   last_rejected_ = false;
 }
 
+void HubTracker::move_by(const Eigen::Vector2d& offset) {
+  if (valid() && offset.allFinite()) x_.head<2>() += offset;
+}
+
 double HubTracker::position_sigma_px() const {
   // Largest eigenvalue of the symmetric 2x2 position covariance.
   const double a = p_(0, 0), b = p_(0, 1), c = p_(1, 1);

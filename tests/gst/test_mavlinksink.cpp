@@ -71,10 +71,11 @@ class PtyAutopilot {
   }
   void set_reading(bool reading) { reading_ = reading; }
   void set_heartbeats(bool on) { heartbeats_ = on; }
-  void send_attitude(float roll, float pitch) {
+  void send_attitude(float roll, float pitch, float yawspeed = 0.0f) {
     Attitude a;
     a.roll = roll;
     a.pitch = pitch;
+    a.yawspeed = yawspeed;
     std::vector<std::uint8_t> out;
     enc_.encode(a, out);
     std::lock_guard<std::mutex> lock(mutex_);
@@ -434,19 +435,20 @@ TEST(MavlinkSink, AttitudeGoesUpstreamAsTheTurbinenavEvent) {
   PtyAutopilot ap(dev);
   SinkPipeline p("device=" + dev);
   std::atomic<int> seen{0};
-  std::atomic<double> roll{0.0};
+  std::atomic<double> roll{0.0}, yaw_rate{0.0};
   GstPad* pad = gst_element_get_static_pad(p.src(), "src");
   struct Seen {
     std::atomic<int>* n;
-    std::atomic<double>* roll;
-  } ctx{&seen, &roll};
+    std::atomic<double>*roll, *yaw_rate;
+  } ctx{&seen, &roll, &yaw_rate};
   gst_pad_add_probe(
       pad, GST_PAD_PROBE_TYPE_EVENT_UPSTREAM,
       [](GstPad*, GstPadProbeInfo* info, gpointer data) {
         auto* c = static_cast<Seen*>(data);
-        double r = 0, pi = 0;
-        if (gst_turbine_nav_attitude_event_parse(GST_PAD_PROBE_INFO_EVENT(info), &r, &pi)) {
+        double r = 0, pi = 0, yr = 0;
+        if (gst_turbine_nav_attitude_event_parse(GST_PAD_PROBE_INFO_EVENT(info), &r, &pi, &yr)) {
           c->roll->store(r);
+          c->yaw_rate->store(yr);
           ++*c->n;
         }
         return GST_PAD_PROBE_OK;
@@ -455,11 +457,12 @@ TEST(MavlinkSink, AttitudeGoesUpstreamAsTheTurbinenavEvent) {
   gst_object_unref(pad);
   ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
   for (int i = 0; i < 10; ++i) {
-    ap.send_attitude(0.1f, -0.05f);
+    ap.send_attitude(0.1f, -0.05f, -0.2f);
     p.stream(0.1);
   }
   EXPECT_GE(seen.load(), 5);
   EXPECT_NEAR(roll.load(), rad2deg(0.1), 1e-3);
+  EXPECT_NEAR(yaw_rate.load(), rad2deg(-0.2), 1e-3);  // the gyro's, for the hub track
 }
 
 TEST(MavlinkSink, DeviceVanishingAndReturningKeepsVideoFlowingAndCommandsResume) {

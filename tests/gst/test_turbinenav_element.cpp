@@ -197,8 +197,8 @@ TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
     int found = 0;
     for (int i = 0; i < 5; ++i) {
       if (send_attitude) {
-        EXPECT_TRUE(gst_harness_push_upstream_event(harness.h,
-                                                    gst_turbine_nav_attitude_event_new(15.0, 0.0)));
+        EXPECT_TRUE(gst_harness_push_upstream_event(
+            harness.h, gst_turbine_nav_attitude_event_new(15.0, 0.0, NAN)));
       }
       GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
       const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
@@ -221,7 +221,7 @@ TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFix
   EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
   gst_buffer_unref(out);
   // The vehicle rolled -15 on a fixed mount of +15: level camera, wrong for this frame.
-  gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0));
+  gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0, NAN));
   out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, kFrame);
   EXPECT_FALSE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
   gst_buffer_unref(out);
@@ -229,6 +229,41 @@ TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFix
   out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, 2 * kFrame);
   EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
   gst_buffer_unref(out);
+}
+
+// The gyro's yaw rate in the attitude event reaches the track, on a gimbal too (it levels
+// roll and pitch; the camera still turns with the vehicle): the swing and glare of
+// Search.TheTrackFollowsTheCamerasOwnTurnsWhenToldTheYawRate, through the element.
+TEST(TurbineNavElement, AttitudeYawRateLetsTheTrackFollowTheCamerasTurns) {
+  const SceneSpec base = easy_view(45.0, 10.0, 20.0);
+  const double amplitude = 4.0, omega = 2.0 * M_PI / 1.6, frame_s = 1.0 / 7.0;
+  auto stale_detections = [&](bool send_yaw_rate) {
+    Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, 480, 270));
+    g_object_set(harness.element(), "gimbal", TRUE, nullptr);
+    int detected = 0, rejected = 0;
+    for (int i = 0; i < 42; ++i) {
+      const double t = i * frame_s;
+      SceneSpec spec = base;
+      spec.pose.heading_deg = base.pose.heading_deg + amplitude * std::sin(omega * t);
+      spec.seed = base.seed + i;
+      Rendered r = render(spec);
+      if (i % 3 == 2) r.bgr.setTo(0);
+      const double rate = amplitude * omega * std::cos(omega * t);
+      EXPECT_TRUE(gst_harness_push_upstream_event(
+          harness.h, gst_turbine_nav_attitude_event_new(0.0, 0.0, send_yaw_rate ? rate : NAN)));
+      GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8,
+                                   static_cast<GstClockTime>(t * GST_SECOND));
+      const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+      const bool det = m->flags & GST_TURBINE_NAV_FLAG_DETECTED;
+      detected += det ? 1 : 0;
+      rejected += det && !(m->flags & GST_TURBINE_NAV_FLAG_FRESH) ? 1 : 0;
+      gst_buffer_unref(out);
+    }
+    EXPECT_GE(detected, 26);
+    return rejected;
+  };
+  EXPECT_LE(stale_detections(true), 1);
+  EXPECT_GE(stale_detections(false), 8);
 }
 
 TEST(TurbineNavElement, TrackTimeComesFromTimestampsNotFrameCounts) {

@@ -122,3 +122,34 @@ TEST(Search, LargeFramesAreSearchedDownscaledAndReportedInTheirOwnPixels) {
   EXPECT_NEAR(f.distance_m, g.distance_m, 0.03 * g.distance_m);
   EXPECT_NEAR(f.tower_width_px, 3.0 * g.tower_width_px, 0.03 * f.tower_width_px);
 }
+
+TEST(Search, TheTrackFollowsTheCamerasOwnTurnsWhenToldTheYawRate) {
+  // A still turbine while the camera swings 4 deg either side, 16 deg/s at the most
+  // (60 deg/s^2): T1 turning after a hub it has just lost. At the paper's 7 Hz, with
+  // every third frame lost to glare, the track coasts through the turn's changes.
+  const SceneSpec base = easy_view(45.0, 10.0, 20.0);
+  const double amplitude = 4.0, omega = 2.0 * M_PI / 1.6, frame_s = 1.0 / 7.0;
+  auto stale_detections = [&](bool told) {
+    NavigatorParams p;
+    p.turbine = base.turbine.data_sheet();
+    Navigator navigator(p);
+    int detected = 0, rejected = 0;
+    for (int i = 0; i < 42; ++i) {
+      const double t = i * frame_s;
+      const double rate = amplitude * omega * std::cos(omega * t);  // as the gyro gives it
+      SceneSpec spec = base;
+      spec.pose.heading_deg = base.pose.heading_deg + amplitude * std::sin(omega * t);
+      spec.seed = base.seed + i;
+      auto r = render(spec);
+      if (i % 3 == 2) r.grey.setTo(0);
+      const NavFrame& f =
+          navigator.process(r.grey, t, 0.0, 0.0, spec.intrinsics, told ? rate : NAN);
+      detected += f.detected ? 1 : 0;
+      rejected += f.detected && !f.fresh ? 1 : 0;
+    }
+    EXPECT_GE(detected, 26);
+    return rejected;
+  };
+  EXPECT_LE(stale_detections(true), 1);
+  EXPECT_GE(stale_detections(false), 8);  // the turns read as the hub's motion
+}

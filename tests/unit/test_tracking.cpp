@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "turbinenav/scene/camera.hpp"
+#include "turbinenav/tracking/camera_turn.hpp"
 #include "turbinenav/tracking/hub_tracker.hpp"
 #include "turbinenav/tracking/scalar_filter.hpp"
 
@@ -142,4 +144,61 @@ TEST(ScalarFilter, LeavesAWrongFirstLevelThoughItSometimesRecurs) {
     f.update(t, wrong ? 105.0 + 0.1 * (i % 5) : 62.0 + 0.2 * (i % 4), wrong ? 1.5 : 0.5);
   }
   EXPECT_NEAR(f.value(), 62.3, 1.0);
+}
+
+TEST(CameraTurn, MovesAFarPointWhereTheTurnedCameraSeesIt) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  for (const double roll : {0.0, 4.0}) {
+    for (const double pitch : {0.0, -6.0}) {
+      Pose before;
+      before.heading_deg = 30.0;
+      before.roll_deg = roll;
+      before.pitch_deg = pitch;
+      Pose after = before;
+      after.heading_deg = 33.5;  // turned right
+      // A point 40 m away, seen right of and above the centre.
+      const Eigen::Vector3d world = Camera(k, before).ray(300.0, 90.0) * 40.0;
+      Eigen::Vector2d seen, expected;
+      ASSERT_TRUE(Camera(k, before).project(world, seen));
+      ASSERT_TRUE(Camera(k, after).project(world, expected));
+      const Eigen::Vector2d moved = pixel_after_turn(k, roll, pitch, 3.5, seen);
+      EXPECT_LT((moved - expected).norm(), 1e-6) << "roll " << roll << " pitch " << pitch;
+      EXPECT_LT(moved.x(), seen.x() - 20.0);  // a right turn moves the world left, by ~f * 3.5 deg
+    }
+  }
+  EXPECT_FALSE(pixel_after_turn(k, 0.0, 0.0, 120.0, {240.0, 135.0}).allFinite());  // behind
+}
+
+TEST(HubTracker, FollowsItsCameraTurningBackAndForthWhenToldTheTurn) {
+  // A still hub 60 m ahead; the camera swings at +-20 deg/s, reversing every 0.4 s (T1 chasing
+  // its own prediction), and the hub is detected on three frames of four at 10 Hz.
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const Eigen::Vector3d hub = Eigen::Vector3d(0.0, 60.0, 0.0);
+  auto rejections = [&](bool told) {
+    HubTracker tracker;
+    double heading = 0.0;
+    int rejected = 0, fused = 0;
+    for (int i = 0; i <= 100; ++i) {
+      const double t = i * 0.1;
+      const double rate = (i / 4) % 2 == 0 ? 20.0 : -20.0;  // deg/s over the last frame
+      if (i > 0) {
+        heading += rate * 0.1;
+        if (told) {
+          const Eigen::Vector2d p = tracker.position();
+          tracker.move_by(pixel_after_turn(k, 0.0, 0.0, rate * 0.1, p) - p);
+        }
+      }
+      Pose pose;
+      pose.heading_deg = heading;
+      Eigen::Vector2d z;
+      const bool seen = Camera(k, pose).project(hub, z) && i % 4 != 3;
+      tracker.update(t, seen, z, 1.5);
+      rejected += tracker.last_rejected() ? 1 : 0;
+      fused += tracker.measured() ? 1 : 0;
+    }
+    EXPECT_GT(fused + rejected, 30);
+    return rejected;
+  };
+  EXPECT_EQ(rejections(true), 0);
+  EXPECT_GT(rejections(false), 5);  // its turns read as the hub's motion
 }

@@ -14,6 +14,7 @@
 //   - every command is clamped to the maximum speeds and yaw rate.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -56,6 +57,7 @@ struct SessionEvent {
   explicit SessionEvent(Kind k) : kind(k) {}
   Kind kind;
   double roll_deg = 0.0, pitch_deg = 0.0;  // kAttitude
+  double yaw_rate_dps = NAN;               // kAttitude, > 0 turning right; NaN unknown
   std::uint32_t custom_mode = 0;           // kModeChanged, kAutopilotFound
   bool armed = false, guided = false;
   std::string text;  // kStatusText

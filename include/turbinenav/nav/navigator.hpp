@@ -4,6 +4,8 @@
 // guidance task), so a stream of frames allocates once.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -87,9 +89,12 @@ class Navigator {
   void reset();
 
   // `grey` is CV_8UC1 of `camera`'s size; `time_s` the frame's timestamp;
-  // roll and pitch the camera's attitude in degrees (right side down, up).
+  // roll and pitch the camera's attitude in degrees (right side down, up);
+  // `yaw_rate_dps` how fast the camera is turning about the vertical (> 0 to
+  // the right; the autopilot's gyro), NaN when unknown: the hub track then
+  // takes the image motion of the camera's own turns for the hub's.
   const NavFrame& process(const cv::Mat& grey, double time_s, double roll_deg, double pitch_deg,
-                          const Intrinsics& camera);
+                          const Intrinsics& camera, double yaw_rate_dps = NAN);
 
   const NavFrame& last() const { return frame_; }
   // The last detection, in work-image coordinates (see work_scale).
@@ -109,6 +114,7 @@ class Navigator {
   cv::Mat work_;
   WorkScale scale_;
   int frames_since_full_search_ = 0;
+  double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;
 };
 
 }  // namespace turbinenav

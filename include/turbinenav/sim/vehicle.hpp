@@ -44,6 +44,7 @@ class Vehicle {
 
   const Eigen::Vector3d& position() const { return position_; }
   double heading_deg() const { return heading_deg_; }
+  double yaw_rate_dps() const { return yaw_rate_; }  // > 0 turning right
   const Eigen::Vector3d& velocity() const { return velocity_; }
   Pose camera_pose() const;
 

@@ -35,6 +35,9 @@ class HubTracker {
   TrackState update(double time_s, bool has_measurement, const Eigen::Vector2d& measurement,
                     double measurement_sigma_px);
   void reset();
+  // The image moved under the track by `offset` for a reason the filter cannot
+  // see (the camera turned): the track goes with it, its velocity does not.
+  void move_by(const Eigen::Vector2d& offset);
 
   TrackState state() const { return state_; }
   // A track to steer by: tracking or coasting, not lost.
