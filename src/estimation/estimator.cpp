@@ -85,6 +85,13 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
 
 }  // namespace
 
+double hub_sigma_px(const Detection& d, const EstimatorParams& params) {
+  const double widths = d.axes.size() >= 3   ? params.hub_sigma_three_axes_widths
+                        : d.axes.size() == 2 ? params.hub_sigma_two_axes_widths
+                                             : params.hub_sigma_lines_widths;
+  return std::max(params.min_hub_sigma_px, widths * d.scale_px);
+}
+
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
                              double pitch_deg, const Intrinsics& camera,
                              const TurbineModel& turbine, const EstimatorParams& params) {
@@ -94,9 +101,8 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   fit_tower_edges(smoothed, *tower, params.tower_edges, e.tower_edges);
   e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
   if (d.found) {
-    const double hub_sigma =
-        d.axes.size() >= 2 ? params.hub_sigma_axes_px : params.hub_sigma_lines_widths * d.scale_px;
-    e.yaw = relative_yaw(d.hub, hub_sigma, e.tower_edges, e.range.distance_m, e.range.sigma_m,
+    e.hub_sigma_px = hub_sigma_px(d, params);
+    e.yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);
     blade_orientation(d, roll_deg, params, e);
     // The shape gives |psi|; its sign is the gap's, which needs no range.

@@ -86,11 +86,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
                              work_camera, params_.turbine, params_.estimator);
 
-  // Blade axes pin the hub to about a pixel; lines alone to a fraction of the tower's width.
-  const double hub_sigma =
-      d.axes.size() >= 2 ? std::max(1.0, params_.estimator.hub_sigma_axes_px)
-                         : std::max(1.0, params_.estimator.hub_sigma_lines_widths * d.scale_px);
-  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), hub_sigma);
+  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y),
+                  hub_sigma_px(d, params_.estimator));
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m);

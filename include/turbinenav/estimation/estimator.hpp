@@ -19,6 +19,7 @@ struct FrameEstimate {
   TowerEdges tower_edges;
   RangeEstimate range;
   YawEstimate yaw;
+  double hub_sigma_px = NAN;               // the detected hub's uncertainty, each axis
   double blades_deg[3] = {NAN, NAN, NAN};  // image, from up, clockwise, ascending
   int blade_count = 0;
   double blade_sigma_deg = NAN;  // each angle's uncertainty
@@ -28,8 +29,13 @@ struct FrameEstimate {
 
 struct EstimatorParams {
   TowerEdgeParams tower_edges;
-  double hub_sigma_axes_px = 0.7;          // hub uncertainty when blade axes fixed it ...
-  double hub_sigma_lines_widths = 0.3;     // ... and when only the lines did, in tower widths
+  // The hub's uncertainty, in tower widths, by what fixed it: two blade axes leave
+  // a blade's chord asymmetry uncancelled, three cancel it by the rotor's symmetry
+  // (68 % of errors on varied rendered views at 480x270: 0.11 and 0.03 widths).
+  double hub_sigma_three_axes_widths = 0.03;
+  double hub_sigma_two_axes_widths = 0.12;
+  double hub_sigma_lines_widths = 0.3;     // the lines' crossings alone
+  double min_hub_sigma_px = 1.0;           // the pixel grid's
   double blade_sigma_axes_deg = 1.0;       // a blade angle from its sub-pixel axis ...
   double blade_sigma_groups_deg = 2.0;     // ... and from its Hough segments' mean
   double axis_match_deg = 15.0;            // an axis this close to a group is that blade's
@@ -39,6 +45,9 @@ struct EstimatorParams {
   double gap_model_sigma_deg = 1.0;
   double gap_range_error = 0.1;
 };
+
+// How far off a detected hub may be (one sigma, each image axis), from what fixed it.
+double hub_sigma_px(const Detection& detection, const EstimatorParams& params);
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).
 FrameEstimate estimate_frame(const Detection& detection, const cv::Mat& smoothed, double roll_deg,
