@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "turbinenav/estimation/other_tower_edge.hpp"
+
 namespace turbinenav {
 
 namespace {
@@ -41,6 +43,24 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
   for (int i = 0; i < e.blade_count; ++i)
     phase = std::min(phase, std::fmod(wrap_deg(e.blades_deg[i] - up), 120.0));
   e.rotor_phase_deg = phase;
+}
+
+// One tower edge fitted: the other looked for where the hub and the rotor's shape put it.
+void complete_tower_edges(const Detection& d, const cv::Mat& smoothed, const Tower& tower,
+                          double roll_deg, double pitch_deg, const Intrinsics& camera,
+                          const TurbineModel& turbine, const EstimatorParams& params,
+                          FrameEstimate& e) {
+  // A single Hough edge is kept as `left`; of a pair, the one fitted is known.
+  const int side = !tower.two_edges ? 0 : e.tower_edges.left.ok() ? +1 : -1;
+  RotorShapeYaw shapes[2];
+  for (int k = 0; k < 2; ++k)
+    shapes[k] = yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg, camera,
+                                     e.blade_sigma_deg, k == 0 ? -1 : +1);
+  TowerEdges completed;
+  if (find_other_tower_edge(smoothed, e.tower_edges, side, tower.top.y, d.hub, e.hub_sigma_px,
+                            shapes, pitch_deg, camera, turbine, params.tower_edges,
+                            params.other_edge, completed))
+    e.tower_edges = completed;
 }
 
 // The two yaws weighted by their uncertainties where they agree. The gap's
@@ -99,12 +119,16 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   const Tower* tower = d.tower();
   if (!tower) return e;
   fit_tower_edges(smoothed, *tower, params.tower_edges, e.tower_edges);
-  e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
+    blade_orientation(d, roll_deg, params, e);
+    if (!e.tower_edges.ok() && e.blade_count == 3)
+      complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, params, e);
+  }
+  e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
+  if (d.found) {
     e.yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);
-    blade_orientation(d, roll_deg, params, e);
     // The shape gives |psi|; its sign is the gap's, which needs no range.
     if (e.blade_count == 3 && std::isfinite(e.yaw.delta_px) && e.yaw.delta_px != 0.0) {
       const RotorShapeYaw shape =

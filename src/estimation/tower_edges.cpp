@@ -176,6 +176,14 @@ double inside_level(const cv::Mat& img, const Segment& hough, int inward, double
 
 }  // namespace
 
+bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_px, double y_from,
+                   double y_to, const TowerEdgeParams& params, EdgeLine& line) {
+  TowerEdgeParams p = params;
+  p.search_px = search_px;
+  return fit_edge(smoothed, guess, 0, NAN, std::max(0.0, y_from),
+                  std::min(smoothed.rows - 2.0, y_to), p, line);
+}
+
 bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
                      TowerEdges& edges) {
   edges = TowerEdges{};

@@ -246,3 +246,57 @@ TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   EXPECT_NEAR(edges.right.x_at(150.0), 129.5, 0.3);  // not the blade's edge, 2 px out
   EXPECT_NEAR(edges.width_at(150.0), 30.0, 0.5);
 }
+
+TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
+  // Overcast views with both edges found; each loses the edge on the hub's side (as the
+  // detector misses it behind a blade's root or against a like background), and it is looked
+  // for where the other edge, the hub and the rotor's shape put it. On a featureless image
+  // there is nothing to find, so no edge is made up.
+  int views = 0, sharp = 0, completed = 0;
+  for (double distance : {40.0, 55.0, 70.0}) {
+    for (double yaw : {-30.0, 20.0, 35.0}) {
+      SceneSpec s = easy_view(distance, yaw, 10.0 + distance / 5.0);
+      s.world.sky = Sky::kOvercast;
+      const auto frame = render(s);
+      Detector detector;
+      const Detection& d = detector.detect(frame.grey, s.pose.roll_deg);
+      ASSERT_TRUE(d.found) << distance << " " << yaw;
+      const cv::Mat& smoothed = detector.edge_detector().smoothed();
+      const TurbineModel model = s.turbine.data_sheet();
+      const FrameEstimate e =
+          estimate_frame(d, smoothed, 0.0, s.pose.pitch_deg, s.intrinsics, model);
+      if (!e.tower_edges.ok() || e.blade_count != 3) continue;
+      ++views;
+      const double top = d.tower()->top.y;
+      TowerEdges one = e.tower_edges;
+      const bool hub_right = d.hub.x > one.axis_at(top);
+      (hub_right ? one.right : one.left) = EdgeLine{};
+      RotorShapeYaw shapes[2];
+      for (int k = 0; k < 2; ++k)
+        shapes[k] = yaw_from_rotor_shape(e.blades_deg, d.hub, 0.0, s.pose.pitch_deg, s.intrinsics,
+                                         e.blade_sigma_deg, k == 0 ? -1 : 1);
+      // Near the rotor axis, and at times beyond 50 m, the shape is too blunt to say where.
+      const double max_sigma = OtherEdgeParams{}.max_shape_sigma_deg;
+      sharp += shapes[0].sigma_deg <= max_sigma || shapes[1].sigma_deg <= max_sigma ? 1 : 0;
+      TowerEdges found;
+      if (find_other_tower_edge(smoothed, one, 0, top, d.hub, e.hub_sigma_px, shapes,
+                                s.pose.pitch_deg, s.intrinsics, model, TowerEdgeParams{},
+                                OtherEdgeParams{}, found)) {
+        ++completed;
+        const RangeEstimate r = range_from_tower(found, top, s.pose.pitch_deg, s.intrinsics, model);
+        ASSERT_TRUE(r.ok());
+        EXPECT_NEAR(r.distance_m, frame.truth.distance_tower_m, 0.05 * distance)
+            << distance << " " << yaw;
+      }
+      const cv::Mat blank(smoothed.size(), CV_8UC1, cv::Scalar(128));
+      EXPECT_FALSE(find_other_tower_edge(blank, one, 0, top, d.hub, e.hub_sigma_px, shapes,
+                                         s.pose.pitch_deg, s.intrinsics, model, TowerEdgeParams{},
+                                         OtherEdgeParams{}, found));
+    }
+  }
+  std::printf("the missed edge found on %d of %d views (%d with a sharp enough shape)\n", completed,
+              views, sharp);
+  EXPECT_GE(views, 6);
+  EXPECT_GE(sharp, 3);
+  EXPECT_GE(completed, sharp - 1);
+}

@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "turbinenav/estimation/other_tower_edge.hpp"
 #include "turbinenav/estimation/range.hpp"
 #include "turbinenav/estimation/rotor_shape_yaw.hpp"
 #include "turbinenav/estimation/tower_edges.hpp"
@@ -29,6 +30,7 @@ struct FrameEstimate {
 
 struct EstimatorParams {
   TowerEdgeParams tower_edges;
+  OtherEdgeParams other_edge;  // when the detector found one tower edge
   // The hub's uncertainty, in tower widths, by what fixed it: two blade axes leave
   // a blade's chord asymmetry uncancelled, three cancel it by the rotor's symmetry
   // (68 % of errors on varied rendered views at 480x270: 0.11 and 0.03 widths).

@@ -50,4 +50,9 @@ struct TowerEdges {
 bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
                      TowerEdges& edges);
 
+// One edge alone, near `guess`: the strongest gradient within `search_px` of it
+// on each profiled row of [y_from, y_to], then the robust line through them.
+bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_px, double y_from,
+                   double y_to, const TowerEdgeParams& params, EdgeLine& line);
+
 }  // namespace turbinenav

@@ -1,0 +1,113 @@
+#include "turbinenav/estimation/other_tower_edge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "turbinenav/estimation/range.hpp"
+
+namespace turbinenav {
+
+namespace {
+
+// The range d at which asin(a / d) + asin(b / d) = angle, or NaN. The sum falls
+// monotonically with d where a and b have one sign; with opposite signs it is
+// (a + b) / d far out, and only that branch is a tower seen from outside it.
+double solve_range(double a, double b, double angle) {
+  auto excess = [&](double d) { return std::asin(a / d) + std::asin(b / d) - angle; };
+  double lo = 1.0001 * std::max(std::abs(a), std::abs(b)), hi = 5000.0;
+  if (!(lo > 0.0) || !(excess(lo) * excess(hi) < 0.0)) return NAN;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(lo) * excess(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Segment segment_of(const EdgeLine& line, double y_from, double y_to) {
+  return {cv::Point2f(static_cast<float>(line.x_at(y_from)), static_cast<float>(y_from)),
+          cv::Point2f(static_cast<float>(line.x_at(y_to)), static_cast<float>(y_to))};
+}
+
+struct Found {
+  TowerEdges edges;
+  double distance_m, sigma_m;
+};
+
+}  // namespace
+
+bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int side, double top_y,
+                           cv::Point2f hub, double hub_sigma_px, const RotorShapeYaw shapes[2],
+                           double pitch_deg, const Intrinsics& camera, const TurbineModel& turbine,
+                           const TowerEdgeParams& fit, const OtherEdgeParams& params,
+                           TowerEdges& completed) {
+  const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
+  if (edges.left.ok() == edges.right.ok() || !std::isfinite(hub.x)) return false;
+  const double fx = camera.fx;
+  const double phi_edge = std::atan((edge.x_at(top_y) - camera.cx) / fx);
+  const double gap = std::atan((hub.x - camera.cx) / fx) - phi_edge;
+  const double r = 0.5 * turbine.tower_top_diameter;
+  const double sigma_angle =
+      std::hypot(hub_sigma_px, std::max(params.edge_sigma_px, edge.sigma_px())) / fx;
+  const double bottom = smoothed.rows - 1.0;
+
+  Found found[4];
+  int n = 0;
+  for (int s : {+1, -1}) {
+    if (side != 0 && s != side) continue;
+    for (int k = 0; k < 2; ++k) {
+      const RotorShapeYaw& shape = shapes[k];
+      if (!shape.ok() || !(shape.sigma_deg <= params.max_shape_sigma_deg)) continue;
+      const double psi = deg2rad(shape.yaw_deg);
+      const double dist = solve_range(turbine.hub_offset * std::sin(psi), s * r, gap);
+      if (!(dist > turbine.hub_offset + r)) continue;
+      // The reading's sigma, from the yaw's and the pixels' uncertainty through the solution.
+      const double dpsi = deg2rad(shape.sigma_deg);
+      const double d_plus = solve_range(turbine.hub_offset * std::sin(psi + dpsi), s * r, gap);
+      const double d_minus = solve_range(turbine.hub_offset * std::sin(psi - dpsi), s * r, gap);
+      const double from_yaw =
+          std::isfinite(d_plus) && std::isfinite(d_minus) ? 0.5 * std::abs(d_plus - d_minus) : dist;
+      const double from_pixels = dist * sigma_angle / std::max(std::abs(gap), 1e-6);
+      const double sigma = std::hypot(from_yaw, from_pixels);
+      if (!(sigma <= params.max_relative_sigma * dist)) continue;
+
+      // The other edge 2 r across from the one seen, parallel to it.
+      const double phi_axis = phi_edge + s * std::asin(r / dist);
+      const double other_top = camera.cx + fx * std::tan(phi_axis + s * std::asin(r / dist));
+      const double width_px = std::abs(other_top - edge.x_at(top_y));
+      EdgeLine predicted;
+      predicted.b = edge.b;
+      predicted.a = other_top - edge.b * top_y;
+      EdgeLine other;
+      const double search = std::max(params.min_search_px, 2.0 * width_px * sigma / dist);
+      if (!fit_edge_near(smoothed, segment_of(predicted, top_y, bottom), search, edges.y_from,
+                         edges.y_to, fit, other) ||
+          !(other.rms_px <= params.max_edge_rms_px) ||
+          !(s * (other.x_at(top_y) - edge.x_at(top_y)) > 0.0))
+        continue;
+      // The pair fitted again as a tower's, so that a shaded limb's outline is found as usual.
+      Tower pair;
+      pair.two_edges = true;
+      pair.top = cv::Point2f(static_cast<float>(0.5 * (edge.x_at(top_y) + other.x_at(top_y))),
+                             static_cast<float>(top_y));
+      pair.left = segment_of(s > 0 ? edge : other, top_y, bottom);
+      pair.right = segment_of(s > 0 ? other : edge, top_y, bottom);
+      TowerEdges both;
+      if (!fit_tower_edges(smoothed, pair, fit, both)) continue;
+      const RangeEstimate measured = range_from_tower(both, top_y, pitch_deg, camera, turbine);
+      if (!measured.ok() || std::abs(measured.distance_m - dist) >
+                                params.agree_sigmas * std::hypot(sigma, measured.sigma_m))
+        continue;
+      found[n++] = {both, measured.distance_m, measured.sigma_m};
+    }
+  }
+  if (n == 0) return false;
+  // Two readings that found different edges, each agreeing with itself, leave it open.
+  for (int i = 1; i < n; ++i)
+    if (std::abs(found[i].distance_m - found[0].distance_m) >
+        params.agree_sigmas * std::hypot(found[i].sigma_m, found[0].sigma_m))
+      return false;
+  completed = found[0].edges;
+  return true;
+}
+
+}  // namespace turbinenav
