@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
@@ -37,9 +38,11 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   const std::vector<LoopFlight> flights = random_loop_flights(kRuns);
   for (int i = 0; i < kRuns; ++i)
     runs[i].flight = flights[i];
-  // Two workers: the machine's two cores.
-  auto work = [&](int first) {
-    for (int i = first; i < kRuns; i += 2) {
+  // Two workers, the machine's two cores, each taking the next start when it is free: a failed
+  // start flies the whole time limit, five times an arrival's.
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < kRuns; i = next++) {
       std::vector<LoopSample> log;
       const LoopFlight& f = runs[i].flight;
       runs[i].result =
@@ -48,7 +51,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
         if (s.command.translates() && !s.fresh) runs[i].moved_without_fresh_vision = true;
     }
   };
-  std::thread a(work, 0), b(work, 1);
+  std::thread a(work), b(work);
   a.join();
   b.join();
 
