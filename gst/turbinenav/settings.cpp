@@ -150,8 +150,8 @@ const FieldSpec<ElementSettings, bool> kBools[] = {
      FIELD(bool, nav.detector.edges.auto_thresholds)},
     {"refine-hub", "Refine the hub with sub-pixel blade axes", false, true,
      FIELD(bool, nav.detector.refine_with_axes)},
-    {"gimbal", "The camera is on a levelling gimbal: ignore the vehicle's attitude", false, true,
-     FIELD(bool, gimbal)},
+    {"gimbal", "The camera is on a levelling gimbal: ignore the vehicle's roll and pitch", false,
+     true, FIELD(bool, gimbal)},
     {"overlay", "Draw tower, blades, hub, target box, task and command over the video", false, true,
      FIELD(bool, overlay)},
 };
