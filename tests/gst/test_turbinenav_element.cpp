@@ -251,8 +251,8 @@ TEST(TurbineNavElement, AttitudeYawRateLetsTheTrackFollowTheCamerasTurns) {
       const double rate = amplitude * omega * std::cos(omega * t);
       EXPECT_TRUE(gst_harness_push_upstream_event(
           harness.h, gst_turbine_nav_attitude_event_new(0.0, 0.0, send_yaw_rate ? rate : NAN)));
-      GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8,
-                                   static_cast<GstClockTime>(t * GST_SECOND));
+      GstBuffer* out =
+          harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, static_cast<GstClockTime>(t * GST_SECOND));
       const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
       const bool det = m->flags & GST_TURBINE_NAV_FLAG_DETECTED;
       detected += det ? 1 : 0;
