@@ -103,14 +103,15 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
   return y;
 }
 
-}  // namespace
-
+// How far off a detected hub may be (one sigma, each image axis), from what fixed it.
 double hub_sigma_px(const Detection& d, const EstimatorParams& params) {
   const double widths = d.axes.size() >= 3   ? params.hub_sigma_three_axes_widths
                         : d.axes.size() == 2 ? params.hub_sigma_two_axes_widths
                                              : params.hub_sigma_lines_widths;
   return std::max(params.min_hub_sigma_px, widths * d.scale_px);
 }
+
+}  // namespace
 
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
                              double pitch_deg, const Intrinsics& camera,

@@ -86,8 +86,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
                              work_camera, params_.turbine, params_.estimator);
 
-  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y),
-                  hub_sigma_px(d, params_.estimator));
+  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m);

@@ -48,9 +48,6 @@ struct EstimatorParams {
   double gap_range_error = 0.1;
 };
 
-// How far off a detected hub may be (one sigma, each image axis), from what fixed it.
-double hub_sigma_px(const Detection& detection, const EstimatorParams& params);
-
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).
 FrameEstimate estimate_frame(const Detection& detection, const cv::Mat& smoothed, double roll_deg,
                              double pitch_deg, const Intrinsics& camera,
