@@ -31,10 +31,52 @@ double vertex(const float* v, int i) {
   return i + std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
 }
 
+// Median of v[from, to); NaN when empty. `scratch` holds at least kMaxSamples.
+float median(const float* v, int from, int to, float* scratch) {
+  if (to <= from) return NAN;
+  const int n = to - from;
+  std::copy(v + from, v + to, scratch);
+  std::nth_element(scratch, scratch + n / 2, scratch + n);
+  return scratch[n / 2];
+}
+
+// A blade is a solid body: between its edges a plateau that differs from the
+// background beyond them. Two wires, two lattice legs or the two sides of a
+// thin line bracket background instead: past each edge the level returns to
+// the interior's. One side is enough to tell: beside a blade there may be the
+// tower, the nacelle or a sky as bright as the blade. `lo` and `hi` are the
+// edges' sample indices, the body brighter than its surroundings when `brighter`.
+bool is_body(const float* profile, int first, int last, int lo, int hi, bool brighter,
+             float* scratch) {
+  const int margin = 3;                         // samples clear of an edge's blur (1.5 px)
+  const int band = std::max(6, (hi - lo) / 4);  // the background sampled beyond an edge
+  const float inside = hi - lo > 2 * margin ? median(profile, lo + margin, hi - margin + 1, scratch)
+                                            : profile[(lo + hi) / 2];
+  const int edges[2] = {lo, hi};
+  int background_sides = 0;
+  for (int side = 0; side < 2; ++side) {
+    const int out = side == 0 ? -1 : 1;
+    const int near = edges[side] + out * margin;
+    const int far = edges[side] + out * (margin + band);
+    const int from = std::max(first, std::min(near, far)), to = std::min(last, std::max(near, far));
+    if (to - from < 2) continue;  // the frame's edge: no judgement
+    const float beyond = median(profile, from, to + 1, scratch);
+    const int in = edges[side] - out * margin;
+    if (in < first || in > last || near < first || near > last) continue;
+    const float step = profile[in] - profile[near];  // across the edge, inside minus outside
+    const float rise = inside - beyond;
+    // Beyond a wire's far side the background is back at the interior's level.
+    if (brighter ? !(rise > 0.35f * step && rise > 0.f) : !(rise < 0.35f * step && rise < 0.f))
+      ++background_sides;
+  }
+  return background_sides < 2;
+}
+
 struct Station {
   double t;       // distance from the hub along the blade
   double centre;  // offset of the edges' midpoint across the blade
   double chord;
+  bool body;  // the edges bracket a plateau (is_body)
 };
 
 }  // namespace
@@ -48,7 +90,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   const double half = std::max(4.0, p.half_span_widths * scale_px);
   const int samples = std::min(kMaxSamples, static_cast<int>(2.0 * half / step) + 1);
   const int count = std::clamp(p.stations, 2, kMaxStations);
-  std::array<float, kMaxSamples> profile, slope;
+  std::array<float, kMaxSamples> profile, slope, scratch;
   std::array<Station, kMaxStations> found;
   int n = 0;
 
@@ -98,9 +140,11 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
       }
     }
     if (i_max < 0) continue;
+    const bool body = is_body(profile.data(), first, last, std::min(i_max, i_min),
+                              std::max(i_max, i_min), i_max < i_min, scratch.data());
     const double e1 = -half + vertex(slope.data(), i_max) * step;
     const double e2 = -half + vertex(slope.data(), i_min) * step;
-    found[n++] = {t, 0.5 * (e1 + e2), std::abs(e1 - e2)};
+    found[n++] = {t, 0.5 * (e1 + e2), std::abs(e1 - e2), body};
   }
   if (n < p.min_stations) return false;
 
@@ -143,11 +187,13 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   const double c1 = (used * stc - st * sc) / den;
   const double c0 = (sc - c1 * st) / used;
   double ss = 0.0, chord = 0.0;
+  int bodies = 0;
   for (int i = 0; i < n; ++i) {
     if (!use[i]) continue;
     const double r = found[i].centre - (c0 + c1 * found[i].t);
     ss += r * r;
     chord += found[i].chord;
+    bodies += found[i].body;
   }
   axis.rms_px = std::sqrt(ss / used);
   if (axis.rms_px > p.max_residual_px) return false;
@@ -157,6 +203,9 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   axis.direction = d * (1.0 / std::hypot(d.x, d.y));
   axis.stations = used;
   axis.chord_px = chord / used;
+  // Single profiles fail the body test where the background beyond an edge is
+  // the tower, the nacelle or another blade; a wire pair fails it all along.
+  axis.solid = 2 * bodies >= used && bodies >= p.min_stations;
   return true;
 }
 

@@ -38,6 +38,8 @@ const char* to_string(DetectFailure failure) {
       return "no-upper-blade";
     case DetectFailure::kBladesWithoutChord:
       return "blades-without-chord";
+    case DetectFailure::kBladesUnalike:
+      return "blades-unalike";
     case DetectFailure::kBladesWithoutBody:
       return "blades-without-body";
     case DetectFailure::kNoHubBody:
@@ -58,7 +60,6 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.rejected_blades.clear();
   r.intersections = {};
   r.axes.clear();
-  r.blade_bodies = 0;
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
   r.times = {};
@@ -209,17 +210,10 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
     r.failure = DetectFailure::kNoHub;
     return false;
   }
-  if (params_.refine_with_axes && r.blade_bodies < params_.min_blade_bodies) {
-    r.failure = DetectFailure::kBladesWithoutBody;
-    r.axes.clear();
-    return false;
-  }
-  if (r.axes.size() >= 2) {
-    double chord = 0.0;
-    for (const BladeAxis& a : r.axes)
-      chord += a.chord_px;
-    if (chord / r.axes.size() < params_.min_chord_widths * r.scale_px) {
-      r.failure = DetectFailure::kBladesWithoutChord;
+  if (params_.refine_with_axes) {
+    const DetectFailure bodies = judge_blade_bodies(r.axes, r.scale_px);
+    if (bodies != DetectFailure::kNone) {
+      r.failure = bodies;
       r.axes.clear();
       return false;
     }
@@ -236,6 +230,27 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
   return true;
 }
 
+DetectFailure Detector::judge_blade_bodies(const std::vector<BladeAxis>& axes,
+                                           double scale_px) const {
+  // Only the axes that crossed at the hub count, and of those only the solid:
+  // a blade in front of the tower has no background beside it to judge by.
+  int solid = 0;
+  double chord = 0.0, narrowest = INFINITY, widest = 0.0;
+  for (const BladeAxis& a : axes) {
+    if (!a.solid) continue;
+    ++solid;
+    chord += a.chord_px;
+    narrowest = std::min(narrowest, a.chord_px);
+    widest = std::max(widest, a.chord_px);
+  }
+  if (solid < params_.min_blade_bodies) return DetectFailure::kBladesWithoutBody;
+  if (solid < 2) return DetectFailure::kNone;
+  if (chord / solid < params_.min_chord_widths * scale_px)
+    return DetectFailure::kBladesWithoutChord;
+  if (widest > params_.max_chord_ratio * narrowest) return DetectFailure::kBladesUnalike;
+  return DetectFailure::kNone;
+}
+
 void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
   Detection& r = result_;
   const cv::Point2d line_hub(r.hub.x, r.hub.y);
@@ -243,7 +258,6 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
   const double max_miss =
       std::max(params_.axes_min_miss_px, params_.axes_max_miss_widths * r.scale_px);
   const double down = wrap_deg(180.0 - roll_deg);
-  r.blade_bodies = 0;
   directions_.clear();
   for (const Blade& b : r.blades)
     directions_.push_back(b.angle_deg);
@@ -273,7 +287,6 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
         if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
           axes_.push_back(axis);
       }
-      r.blade_bodies = std::max(r.blade_bodies, static_cast<int>(axes_.size()));
       cv::Point2d refined;
       if (!intersect_axes(axes_, refined, max_miss)) {
         // One blade fitted: the hub is on its axis. From there the profiles

@@ -58,12 +58,13 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   std::printf("mean detection time %.2f ms per frame (unoptimised build gives more)\n",
               detect_ms / frames);
   const auto all = table.row("all");
-  // The rotor checks (a blade near up, blades with a chord, two blades seen as
-  // bodies) refuse wrong hubs, not right ones: 145 within 5 px and 26 farther off
-  // today; 148 and 58 before the blade bodies were required, 147 and 70 before the
-  // first checks. So the rate found counts wrong hubs too: precision is guarded, not it.
-  EXPECT_GE(within_5px, 143);
-  EXPECT_LE(found - within_5px, 30);
+  // The rotor checks (a blade near up, two blades seen as solid bodies, their
+  // chords alike) refuse wrong hubs, not right ones: 153 within 5 px and 24 farther
+  // off today; 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
+  // before the blade bodies were required, 147 and 70 before the first checks. So
+  // the rate found counts wrong hubs too: precision is guarded, not it.
+  EXPECT_GE(within_5px, 148);
+  EXPECT_LE(found - within_5px, 27);
   EXPECT_LE(all.median, 3.0);
 }
 

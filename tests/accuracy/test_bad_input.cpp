@@ -55,8 +55,8 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
 
 // Buildings, guyed masts and lattice pylons: verticals to the ground and lines
 // converging above them. Issue 7 wants no hub here at all; the rotor checks (a
-// blade within 80 degrees of up, two blades seen as bodies with a chord) remove
-// most, not all.
+// blade within 80 degrees of up, two blades seen as solid bodies whose axes
+// cross at the hub, their chords alike) remove nearly all.
 TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(5);
@@ -79,10 +79,11 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  // 7 of 200 scenes and 0 of 1000 frames today (33 and 72 before two blade
-  // bodies were required, 39 and 143 before session 4); on the series of seeds
-  // 1, 2, 3 and 11: 9-18 scenes and 1-11 translations (40-51 and 85-109 before).
+  // 1 of 200 scenes and 0 of 1000 frames today (7 and 0 before the body and
+  // chord tests, 33 and 72 before two blade bodies were required, 39 and 143
+  // before session 4); on the series of seeds 1, 2, 3 and 11: 2-6 scenes
+  // and 0-6 translations (9-18 and 4-12 before).
   // Issue 7 wants none: these only tighten.
-  EXPECT_LE(scenes_with_hub, 9);
-  EXPECT_LE(t.translations, 3);
+  EXPECT_LE(scenes_with_hub, 2);
+  EXPECT_LE(t.translations, 1);
 }

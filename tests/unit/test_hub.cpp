@@ -128,6 +128,59 @@ TEST(Hub, BladeAxisFitIgnoresProfilesThatBracketSomethingElse) {
   EXPECT_LT(std::abs(n.dot(axis.point - hub)), 0.3);
 }
 
+TEST(Hub, ABladeIsASolidBodyTwoWiresAreNot) {
+  // The same two edges 10 px apart: a bar's, and two thin dark wires' whose
+  // inner sides face each other across the bright sky between them.
+  const cv::Point2d hub(240.3, 120.7);
+  const double a = 150.0 * CV_PI / 180.0;
+  const cv::Point2d d(std::sin(a), -std::cos(a)), n(-d.y, d.x);
+  const auto fit = [&](bool wires) {
+    cv::Mat img(270, 480, CV_8UC1, cv::Scalar(wires ? 200 : 60));
+    const auto strip = [&img, &hub, &d, &n](double from, double to, double grey) {
+      std::vector<cv::Point> poly;
+      for (const cv::Point2d& p :
+           {hub + n * from, hub + d * 200.0 + n * from, hub + d * 200.0 + n * to, hub + n * to})
+        poly.emplace_back(static_cast<int>(std::lround(p.x * 256)),
+                          static_cast<int>(std::lround(p.y * 256)));
+      cv::fillConvexPoly(img, poly, cv::Scalar(grey), cv::LINE_AA, 8);
+    };
+    if (wires) {
+      strip(-7.0, -5.0, 60);
+      strip(5.0, 7.0, 60);
+    } else {
+      strip(-5.0, 5.0, 200);
+    }
+    cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+    BladeAxis axis;
+    EXPECT_TRUE(fit_blade_axis(img, hub, 150.0, 12.0, BladeAxisParams{}, axis));
+    EXPECT_GT(axis.chord_px, 8.0);  // the edges of the pair, not of one wire
+    EXPECT_LT(axis.chord_px, 15.0);
+    return axis.solid;
+  };
+  EXPECT_TRUE(fit(false));
+  EXPECT_FALSE(fit(true));
+}
+
+TEST(Hub, ARotorsBladesAreAlike) {
+  const auto r = render(easy_view(45.0, 10.0));
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, 0.0);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  double narrowest = INFINITY, widest = 0.0;
+  for (const BladeAxis& a : d.axes) {
+    EXPECT_TRUE(a.solid);
+    narrowest = std::min(narrowest, a.chord_px);
+    widest = std::max(widest, a.chord_px);
+  }
+  EXPECT_LT(widest, 2.0 * narrowest);
+  // Asked for chords more alike than any two blades' are, the rotor is refused.
+  DetectorParams strict;
+  strict.max_chord_ratio = 1.0;
+  detector.set_params(strict);
+  EXPECT_FALSE(detector.detect(r.grey, 0.0).found);
+  EXPECT_EQ(detector.last().failure, DetectFailure::kBladesUnalike);
+}
+
 TEST(Hub, FoundOnClearViewsWithAMedianUnderTwoPixels) {
   std::vector<double> errors;
   for (double distance : {40.0, 55.0, 70.0}) {

@@ -27,6 +27,10 @@ struct BladeAxis {
   int stations = 14;      // profiles that found both edges and fit the line
   double rms_px = 0.0;
   double chord_px = 0.0;  // mean distance between the edges
+  // Most stations (and at least min_stations) found a plateau between the edges
+  // that differs from the background beyond them: a body, not two wires or the
+  // background between two lattice legs.
+  bool solid = false;
 };
 
 // `smoothed` is the pre-smoothed grey image (CV_8UC1). `angle_deg` is the

@@ -39,8 +39,14 @@ struct DetectorParams {
   // Blades are bodies as wide as the tower near the hub, not lines: blade axes
   // whose mean chord is under this many tower widths are wires or edges.
   double min_chord_widths = 0.5;
+  // One rotor's blades are alike: seen from anywhere their chords differ by
+  // foreshortening, up to about twice. A wire paired with a wall or a lattice
+  // leg has chords ten times apart.
+  double max_chord_ratio = 3.0;
   // Lines alone meet by chance among wires, braces and building edges: a hub
-  // needs this many blades whose two edges were found on profiles across them.
+  // needs this many blades seen as solid bodies on profiles across them (see
+  // BladeAxis::solid), their axes crossing at it (with refine_with_axes;
+  // without it, none).
   int min_blade_bodies = 2;
   HubBodyParams hub_body;
   bool require_hub_body = true;
@@ -63,6 +69,7 @@ enum class DetectFailure {
   kNoUpperBlade,
   kBladesWithoutBody,
   kBladesWithoutChord,
+  kBladesUnalike,
   kNoHubBody,
   kNoHub
 };
@@ -92,7 +99,6 @@ struct Detection {
   std::vector<Blade> rejected_blades;
   HubIntersections intersections;
   std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
-  int blade_bodies = 0;         // most blades an axis was fitted to, from any seed
   cv::Point2f hub{NAN, NAN};
   cv::Rect window;      // the part of the frame searched ...
   cv::Size window_of;   // ... and the frame's size
@@ -131,6 +137,7 @@ class Detector {
   void extend_top(Tower& tower, int height);
   bool try_tower(int index, cv::Size size, double roll_deg, cv::Point2f prior);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
+  DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
 
   DetectorParams params_;
   EdgeDetector edge_detector_;
