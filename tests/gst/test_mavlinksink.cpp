@@ -40,8 +40,10 @@ double now_s() {
 // The autopilot end of a pty: reads and parses everything, sends heartbeats (and attitude).
 class PtyAutopilot {
  public:
-  explicit PtyAutopilot(const std::string& link_path, const std::string& key = "")
-      : link_path_(link_path) {
+  // `mode` is the one the first heartbeat (sent at once) already reports.
+  explicit PtyAutopilot(const std::string& link_path, const std::string& key = "",
+                        std::uint32_t mode = kCopterModeGuided)
+      : link_path_(link_path), mode_(mode) {
     if (!key.empty()) parser_.set_signing(signing_key_from_string(key));
     open_pty();
     thread_ = std::thread([this] { loop(); });
@@ -158,7 +160,7 @@ class PtyAutopilot {
   std::vector<Frame> frames_;
   std::vector<Received> received_;
   std::vector<std::uint8_t> raw_;
-  std::atomic<std::uint32_t> mode_{kCopterModeGuided};
+  std::atomic<std::uint32_t> mode_;
   std::atomic<bool> armed_{true}, reading_{true}, heartbeats_{true}, stop_{false};
   std::mutex mutex_;
   std::thread thread_;
@@ -384,8 +386,7 @@ TEST(MavlinkSink, UntrackedTargetIsAHold) {
 
 TEST(MavlinkSink, RequireGuidedIsRespected) {
   const std::string dev = link_path("ap-guided");
-  PtyAutopilot ap(dev);
-  ap.set_mode(5, true);  // LOITER
+  PtyAutopilot ap(dev, "", 5);  // LOITER, armed, from its first heartbeat on
   SinkPipeline p("device=" + dev + " require-guided=true");
   ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
   p.stream(2.5);
