@@ -31,9 +31,13 @@ std::map<std::string, std::vector<Sample>> run(const std::string& description,
   std::map<std::string, std::vector<Sample>> out;
   GError* error = nullptr;
   GstElement* pipeline = gst_parse_launch(description.c_str(), &error);
+  // A missing element (the plugin not on GST_PLUGIN_PATH, say) leaves a pipeline without it.
   EXPECT_EQ(error, nullptr) << (error ? error->message : "");
-  if (!pipeline) return out;
-  g_clear_error(&error);
+  if (!pipeline || error) {
+    g_clear_error(&error);
+    if (pipeline) gst_object_unref(pipeline);
+    return out;
+  }
   for (const std::string& name : sinks) {
     GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), name.c_str());
     EXPECT_NE(sink, nullptr) << name;
@@ -48,6 +52,8 @@ std::map<std::string, std::vector<Sample>> run(const std::string& description,
     open.push_back(GST_APP_SINK(gst_bin_get_by_name(GST_BIN(pipeline), name.c_str())));
   GstBus* bus = gst_element_get_bus(pipeline);
   std::vector<bool> done(open.size(), false);
+  for (size_t i = 0; i < open.size(); ++i)
+    done[i] = open[i] == nullptr;
   bool got_eos = false;
   for (bool more = true; more;) {
     more = false;
@@ -102,7 +108,7 @@ std::map<std::string, std::vector<Sample>> run(const std::string& description,
     ADD_FAILURE() << "no EOS within 30 s";
   }
   for (GstAppSink* s : open)
-    gst_object_unref(s);
+    if (s) gst_object_unref(s);
   gst_object_unref(bus);
   gst_element_set_state(pipeline, GST_STATE_NULL);
   gst_object_unref(pipeline);
