@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "turbinenav/angles.hpp"
+
 namespace turbinenav {
 
 namespace {
@@ -14,6 +16,36 @@ struct Peak {
   double y, x;
 };
 
+// The outline beyond a lit limb's strip, from the edge at `c0` (the strongest
+// gradient near the Hough edge) on the `outward` side (-1 left, +1 right). A
+// cylinder lit from behind one side shades up (or down) to its limb: the grey
+// runs on past the steepest gradient and, where it meets a background darker
+// (or lighter) than the limb, turns back. The outline is that opposite step,
+// within a few pixels of where the first one ends. NaN when the slope does not
+// turn: the edge is the outline.
+double limb_outline(const uchar* p, int cols, int c0, int outward, double reach_px,
+                    double min_gradient) {
+  auto g = [&](int c) { return 0.5 * (static_cast<int>(p[c + 1]) - p[c - 1]); };
+  const double sense = g(c0) > 0.0 ? 1.0 : -1.0;
+  const double half = 0.5 * sense * g(c0);
+  const int last = std::clamp(static_cast<int>(std::lround(c0 + outward * reach_px)), 1, cols - 2);
+  int c = c0;
+  while (c != last && sense * g(c + outward) >= half)
+    c += outward;
+  int turn = -1;
+  for (int k = 1; k <= 3; ++k) {
+    const int t = c + outward * k;
+    if (t < 1 || t > cols - 2) break;
+    if (-sense * g(t) > std::max(min_gradient, half) &&
+        (turn < 0 || -sense * g(t) > -sense * g(turn)))
+      turn = t;
+  }
+  if (turn < 0) return NAN;
+  const double a = std::abs(g(turn - 1)), b = std::abs(g(turn)), d = std::abs(g(turn + 1));
+  const double den = a - 2.0 * b + d;
+  return turn + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - d) / den, -0.5, 0.5) : 0.0);
+}
+
 // Sub-pixel column of the tower's outline on one row near x0 (the Hough edge).
 // On a tower lit from one side the shaded limb is darker than both the lit
 // side and the background: its strongest gradient is the shading ramp on the
@@ -22,11 +54,13 @@ struct Peak {
 // whose strip up to the Hough edge is still tower: its grey level differs from
 // the background beyond the peak by `min_step`. Otherwise, the strongest peak
 // within `inward_px` of x0.
-// `near`: the strongest peak within `inward_px` of x0 (NaN if none); `outline`: the outline
-// beyond a strip of tower (NaN if none).
-void outline_peak(const cv::Mat& img, int row, double x0, int outward, double inward_px,
-                  double outward_px, double min_gradient, double outer_frac, double min_step,
-                  double& near, double& outline) {
+// `near`: the strongest peak within `inward_px` of x0 (NaN if none), moved past a lit
+// limb's strip on the tower's `side` (-1 its left edge, +1 its right, 0 unknown); `outline`:
+// the outline beyond a strip of tower (NaN if none).
+void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side, double inward_px,
+                  double outward_px, const TowerEdgeParams& params, double& near, double& outline) {
+  const double min_gradient = params.min_gradient, outer_frac = params.outer_peak_frac,
+               min_step = params.strip_min_step;
   near = outline = NAN;
   const double left_reach = outward < 0 ? outward_px : inward_px;
   const double right_reach = outward > 0 ? outward_px : inward_px;
@@ -73,7 +107,13 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, double in
       }
     }
   }
-  if (best >= 0) near = refine(best);
+  if (best >= 0) {
+    near = refine(best);
+    if (side != 0) {
+      const double limb = limb_outline(p, img.cols, best, side, outward_px, min_gradient);
+      if (std::isfinite(limb)) near = limb;
+    }
+  }
 }
 
 // Least squares x = a + b y, refitted without points beyond 3 robust sigmas.
@@ -120,8 +160,8 @@ bool robust_line(std::array<Peak, kMaxRows>& peaks, int n, int min_points, EdgeL
   return line.points >= min_points;
 }
 
-bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, double width_px, double y_from,
-              double y_to, const TowerEdgeParams& p, EdgeLine& line) {
+bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, double width_px,
+              double y_from, double y_to, const TowerEdgeParams& p, EdgeLine& line) {
   const double outward_px =
       std::isfinite(width_px) ? std::max(p.search_px, p.outward_widths * width_px) : p.search_px;
   std::array<Peak, kMaxRows> near, outline;
@@ -131,8 +171,8 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, double widt
     const double y = y_from + (y_to - y_from) * (k + 0.5) / rows;
     const int row = static_cast<int>(std::lround(y));
     double near_x, outline_x;
-    outline_peak(img, row, x_at_y(hough, static_cast<float>(row)), outward, p.search_px, outward_px,
-                 p.min_gradient, p.outer_peak_frac, p.strip_min_step, near_x, outline_x);
+    outline_peak(img, row, x_at_y(hough, static_cast<float>(row)), outward, side, p.search_px,
+                 outward_px, p, near_x, outline_x);
     if (std::isfinite(outline_x)) outline[n_outline++] = {static_cast<double>(row), outline_x};
     if (std::isfinite(near_x)) near[n_near++] = {static_cast<double>(row), near_x};
   }
@@ -147,8 +187,12 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, double widt
       beyond[i] = have_near ? outward * (outline[i].x - line.x_at(outline[i].y)) : 1e9;
     std::nth_element(beyond.begin(), beyond.begin() + n_outline / 2, beyond.begin() + n_outline);
     EdgeLine outer;
+    // A tower's outline runs with its edges; a blade's edge beside it, with ground between,
+    // leans away.
     if (beyond[n_outline / 2] > p.ramp_offset_px &&
-        robust_line(outline, n_outline, p.min_points, outer)) {
+        robust_line(outline, n_outline, p.min_points, outer) &&
+        (!have_near ||
+         std::abs(std::atan(outer.b) - std::atan(line.b)) <= deg2rad(p.max_outline_turn_deg))) {
       line = outer;
       return true;
     }
@@ -180,7 +224,7 @@ bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_
                    double y_to, const TowerEdgeParams& params, EdgeLine& line) {
   TowerEdgeParams p = params;
   p.search_px = search_px;
-  return fit_edge(smoothed, guess, 0, NAN, std::max(0.0, y_from),
+  return fit_edge(smoothed, guess, 0, 0, NAN, std::max(0.0, y_from),
                   std::min(smoothed.rows - 2.0, y_to), p, line);
 }
 
@@ -216,9 +260,11 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   };
   double from = y_from, to = y_to;
   if (rows_of(tower.left_rows, from, to))
-    fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, width, from, to, params, edges.left);
+    fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, tower.two_edges ? -1 : 0, width, from, to,
+             params, edges.left);
   if (tower.two_edges && rows_of(tower.right_rows, from, to))
-    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, width, from, to, params, edges.right);
+    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, +1, width, from, to, params,
+             edges.right);
   return edges.ok();
 }
 

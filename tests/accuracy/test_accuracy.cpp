@@ -101,9 +101,13 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   std::sort(yaw_errors.begin(), yaw_errors.end());
   const double range_median = range_errors[range_errors.size() / 2];
   const double yaw_median = yaw_errors[yaw_errors.size() / 2];
-  std::printf("distance measured on %zu of %d frames: median error %.2f %%, p90 %.1f %%\n",
-              range_errors.size(), frames, range_median,
-              range_errors[range_errors.size() * 9 / 10]);
+  const auto within_10 =
+      std::count_if(range_errors.begin(), range_errors.end(), [](double e) { return e <= 10.0; });
+  std::printf(
+      "distance measured on %zu of %d frames: median error %.2f %%, p90 %.1f %%, within 10 %% "
+      "on %td\n",
+      range_errors.size(), frames, range_median, range_errors[range_errors.size() * 9 / 10],
+      within_10);
   std::printf(
       "yaw measured on %zu of %d frames: median error %.2f deg, p90 %.1f deg; sign right %d of %d "
       "(|yaw| > 5)\n",
@@ -114,6 +118,9 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   // Issue 3's targets are medians of 5 % and 3 degrees. The gap alone gives
   // 2.93 degrees here; with the rotor's shape 1.92 (1.61 and 2.06 on seeds 99 and 2027).
   EXPECT_LE(range_median, 5.0);
+  // Wrong widths are the danger (a long reading flies the UAV too close): 72 of 91 readings
+  // within 10 % today, 60 before a lit limb's outline and a leaning outline were told apart.
+  EXPECT_GE(within_10, 68);
   EXPECT_LE(yaw_median, 2.5);
   EXPECT_GE(by_source[3], by_source[1]);
   EXPECT_GE(signs_right, 0.9 * signs);

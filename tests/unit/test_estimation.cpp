@@ -226,6 +226,56 @@ TEST(Estimation, ShadedLimbOutlineBeatsTheShadingRamp) {
   EXPECT_GE(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.05; }), 6);
 }
 
+// Lit from behind its right side, a tower is dark where the camera looks at it and shades
+// up to a bright limb, brighter than the ground beyond: the steepest gradient is on the
+// ramp, several pixels inside, and the outline is the step down after it.
+TEST(Estimation, LitLimbOutlineIsTheStepAfterTheRamp) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(150));
+  for (int y = 100; y < 270; ++y) {
+    uchar* row = grey.ptr<uchar>(y);
+    for (int x = 100; x < 130; ++x)  // dark up to x = 116, then up to 200 at the limb
+      row[x] = static_cast<uchar>(x < 116 ? 80 : 80 + (x - 115) * 8);
+  }
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Tower tower;
+  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
+  tower.right = {{124.f, 269.f}, {124.f, 100.f}};  // Hough took the ramp
+  tower.two_edges = true;
+  tower.top = {100.f, 100.f};
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 99.5, 0.3);  // a plain step stays where it is
+  EXPECT_NEAR(edges.right.x_at(180.0), 129.5, 0.6);
+  // A bright strip that does not turn back (a lit face against a darker ground) is the tower.
+  cv::Mat lit(270, 480, CV_8UC1, cv::Scalar(60));
+  cv::rectangle(lit, cv::Rect(100, 100, 30, 170), cv::Scalar(120), cv::FILLED);
+  cv::rectangle(lit, cv::Rect(126, 100, 4, 170), cv::Scalar(200), cv::FILLED);
+  cv::GaussianBlur(lit, lit, cv::Size(5, 5), 1.0);
+  tower.right = {{129.5f, 269.f}, {129.5f, 100.f}};
+  ASSERT_TRUE(fit_tower_edges(lit, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.right.x_at(180.0), 129.5, 0.3);
+}
+
+// The shaded limb's outline is looked for outside the edge found; a blade pointing down
+// beside the tower, with ground between, has an edge there too. It leans: not the tower's.
+TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  cv::rectangle(grey, cv::Rect(100, 100, 15, 170), cv::Scalar(120), cv::FILLED);  // shaded
+  cv::rectangle(grey, cv::Rect(115, 100, 15, 170), cv::Scalar(170), cv::FILLED);  // lit
+  const std::vector<cv::Point> blade = {{60, 100}, {80, 100}, {95, 269}, {75, 269}};
+  cv::fillConvexPoly(grey, blade, cv::Scalar(200));
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Tower tower;
+  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
+  tower.right = {{130.f, 269.f}, {130.f, 100.f}};
+  tower.two_edges = true;
+  tower.top = {100.f, 100.f};
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 99.5, 0.3);
+  EXPECT_NEAR(edges.width_at(180.0), 30.0, 0.5);
+}
+
 TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   // A tower 30 px wide; a bright blade in front hides its right edge above row 200, its own
   // edge 2 px farther right. Hough saw the tower's right edge below the blade only.
