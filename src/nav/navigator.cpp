@@ -74,6 +74,10 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   if (tracker_.measured()) {
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    const double range = distance_.value();
+    if (range > 0.0)
+      hint.tower_width_px =
+          static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
     if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)
       hint.window = search_window(detector_.last(), hint.hub, tracker_.position_sigma_px(),
                                   work->size(), params_.detector.lines, params_.window);

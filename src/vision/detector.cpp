@@ -98,7 +98,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
 
   const int tries = std::min<int>(params_.max_tower_candidates, static_cast<int>(r.towers.size()));
   for (int i = 0; i < tries; ++i) {
-    if (try_tower(i, size, roll_deg, hint.hub)) {
+    if (try_tower(i, size, roll_deg, hint)) {
       r.found = true;
       r.failure = DetectFailure::kNone;
       break;
@@ -158,13 +158,15 @@ void Detector::extend_top(Tower& tower, int height) {
   if (tower.two_edges) tower.width_at_top_px = tower.width_at(tower.top.y);
 }
 
-bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f prior) {
+bool Detector::try_tower(int index, cv::Size size, double roll_deg, const SearchHint& hint) {
   Detection& r = result_;
   Tower& tower = r.towers[index];
   r.tower_index = index;
   auto clock = std::chrono::steady_clock::now();
   extend_top(tower, size.height);
-  const float fallback = static_cast<float>(params_.fallback_width_frac * size.height);
+  const float fallback = hint.tower_width_px > 1.f
+                             ? hint.tower_width_px
+                             : static_cast<float>(params_.fallback_width_frac * size.height);
   r.scale_px = tower.two_edges && tower.width_at_top_px > 1.f ? tower.width_at_top_px : fallback;
   r.hub_guess = tower.top;
   cv::Point2f converged;
@@ -204,7 +206,7 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, cv::Point2f 
   }
   const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
                               r.intersections, r.hub);
-  if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, prior);
+  if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);
   r.times.hub_ms += lap_ms(clock);
   if (!hub) {
     r.failure = DetectFailure::kNoHub;

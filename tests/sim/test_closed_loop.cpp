@@ -83,9 +83,10 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level (5 of 12 since the vehicle holds its place against gusts), as a guard; only
-  // ever raised. A shortened run (the sanitizers') checks the safety of its flights only.
+  // Today's level as a guard, only ever raised: 7 of 12 since the track's range scales the
+  // search close up, but start 5 arrives 1.5 m short, on the tolerance, so 6 is guarded. A
+  // shortened run (the sanitizers') checks the safety of its flights only.
   if (kRuns == 12) {
-    EXPECT_GE(arrived, 5);
+    EXPECT_GE(arrived, 6);
   }
 }

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "rendered.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -88,4 +90,26 @@ TEST(HardCases, AFewDegreesOfRoll) {
     const Detection& d = detect(r);
     EXPECT_LT(hub_error(d, r.truth), 3.0) << "roll " << roll << ": " << to_string(d.failure);
   }
+}
+
+TEST(HardCases, CloseUpWithOneTowerEdgeTheTracksRangeScalesTheSearch) {
+  // Closed-loop start 5 at the inspection point, 28.7 m out: the blades fill the frame and the
+  // tower's left limb is as grey as the sea. With one edge the tower's width is unknown; a
+  // fixed fraction of the frame (22 px) for it is too small for blades 60 px wide, their axes
+  // are fitted to their shading and the rotor is refused. The track's range gives 37 px.
+  SceneSpec s = random_loop_flights(6)[5].scene;
+  s.pose.position = Eigen::Vector3d(-7.197, 27.752, 82.895);
+  s.pose.heading_deg = 166.43;
+  s.pose.pitch_deg = s.pose.roll_deg = 0.0;
+  const auto r = render(s);
+  Detector detector;
+  const Detection& cold = detector.detect(r.grey, 0.0);
+  std::printf("without the range: %s; tower %.1f px wide at its top\n",
+              cold.found ? "found" : to_string(cold.failure), r.truth.tower_width_at_top_px);
+  SearchHint hint;
+  hint.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+  const Detection& d = detector.detect(r.grey, 0.0, hint);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  EXPECT_FALSE(d.tower()->two_edges);
+  EXPECT_LT(hub_error(d, r.truth), 3.0);
 }

@@ -115,6 +115,10 @@ struct SearchHint {
   // on the full-resolution image.
   bool coarse = false;
   cv::Point2f hub{NAN, NAN};  // the predicted hub: a second seed for the blade axes
+  // The tower's width at its top as the track's range puts it: the scale of the searches
+  // when only one of its edges is seen (a blade in front, or a limb as grey as the ground),
+  // instead of a fixed fraction of the frame that close up is far too small.
+  float tower_width_px = NAN;
 };
 
 class Detector {
@@ -135,7 +139,7 @@ class Detector {
  private:
   void find_lines_coarse(const cv::Mat& grey);
   void extend_top(Tower& tower, int height);
-  bool try_tower(int index, cv::Size size, double roll_deg, cv::Point2f prior);
+  bool try_tower(int index, cv::Size size, double roll_deg, const SearchHint& hint);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
 
