@@ -111,6 +111,13 @@ double hub_sigma_px(const Detection& d, const EstimatorParams& params) {
   return std::max(params.min_hub_sigma_px, widths * d.scale_px);
 }
 
+double widest_solid_chord_px(const Detection& d) {
+  double widest = 0.0;
+  for (const BladeAxis& a : d.axes)
+    if (a.solid) widest = std::max(widest, a.chord_px);
+  return widest;
+}
+
 }  // namespace
 
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
@@ -127,6 +134,11 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
       complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, params, e);
   }
   e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
+  if (e.range.ok() && d.found &&
+      widest_solid_chord_px(d) > params.max_chord_to_tower * e.range.width_at_top_px) {
+    e.range = RangeEstimate{};
+    e.range.reason = "narrower-than-blades";
+  }
   if (d.found) {
     e.yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, e.range.distance_m, e.range.sigma_m,
                          camera, turbine);

@@ -276,6 +276,40 @@ TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {
   EXPECT_NEAR(edges.width_at(180.0), 30.0, 0.5);
 }
 
+// A pair of edges 8 px apart under a rotor whose blades are 40 px wide is not the tower (a
+// shading line and one limb, say): its range would read five times long.
+TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  cv::rectangle(grey, cv::Rect(200, 100, 8, 170), cv::Scalar(170), cv::FILLED);
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Detection d;
+  d.found = true;
+  d.towers.emplace_back();
+  Tower& tower = d.towers.back();
+  tower.left = {{200.f, 269.f}, {200.f, 100.f}};
+  tower.right = {{208.f, 269.f}, {208.f, 100.f}};
+  tower.two_edges = true;
+  tower.top = {204.f, 100.f};
+  d.tower_index = 0;
+  d.hub = {204.f, 92.f};
+  for (const double deg : {0.0, 120.0, 240.0}) {
+    BladeAxis a;
+    a.point = d.hub;
+    a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
+    a.solid = true;
+    a.chord_px = 40.0;
+    d.axes.push_back(a);
+  }
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  FrameEstimate e = estimate_frame(d, grey, 0.0, 0.0, k, TurbineModel{});
+  EXPECT_FALSE(e.range.ok());
+  EXPECT_STREQ(e.range.reason, "narrower-than-blades");
+  for (BladeAxis& a : d.axes)
+    a.chord_px = 12.0;  // blades as wide as such a tower: it is measured
+  e = estimate_frame(d, grey, 0.0, 0.0, k, TurbineModel{});
+  EXPECT_TRUE(e.range.ok()) << e.range.reason;
+}
+
 TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   // A tower 30 px wide; a bright blade in front hides its right edge above row 200, its own
   // edge 2 px farther right. Hough saw the tower's right edge below the blade only.

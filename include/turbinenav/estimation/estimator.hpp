@@ -46,6 +46,10 @@ struct EstimatorParams {
   // off, and a range some percent off, which scales sin(psi) with it.
   double gap_model_sigma_deg = 1.0;
   double gap_range_error = 0.1;
+  // A blade's widest chord is 1-1.6 tower-top diameters on real rotors, a little more seen
+  // from nearer the rotor than the tower: a "tower" narrower than the blades by more than
+  // this is a wrong pair of edges (a shading line and one limb), and its range reads long.
+  double max_chord_to_tower = 2.5;
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).
