@@ -35,7 +35,7 @@ double limb_outline(const uchar* p, int cols, int c0, int outward, double reach_
   int turn = -1;
   for (int k = 1; k <= 3; ++k) {
     const int t = c + outward * k;
-    if (t < 1 || t > cols - 2) break;
+    if (t < 2 || t > cols - 3) break;  // its neighbours' gradients refine it
     if (-sense * g(t) > std::max(min_gradient, half) &&
         (turn < 0 || -sense * g(t) > -sense * g(turn)))
       turn = t;
