@@ -64,10 +64,13 @@ std::string buffer_bytes(GstBuffer* buffer) {
 
 namespace {
 
-// gst_init before any test of a binary that links this file.
+// gst_init before any test of a binary that links this file; after the last, the
+// pipelines' streaming threads are waited for, so that LeakSanitizer's check at exit
+// does not stop the world while they are still leaving (its tracer crashed so once).
 class GstInit : public ::testing::Environment {
  public:
   void SetUp() override { gst_init(nullptr, nullptr); }
+  void TearDown() override { gst_task_cleanup_all(); }
 };
 const ::testing::Environment* const kGstInit = ::testing::AddGlobalTestEnvironment(new GstInit);
 
