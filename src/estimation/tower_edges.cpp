@@ -16,6 +16,18 @@ struct Peak {
   double y, x;
 };
 
+// |horizontal gradient| of a row at column c (central difference).
+double abs_gradient(const uchar* p, int c) {
+  return std::abs(0.5 * (static_cast<int>(p[c + 1]) - p[c - 1]));
+}
+
+// Sub-pixel column of a gradient peak at c: the vertex of the parabola through its neighbours.
+double refine_peak(const uchar* p, int c) {
+  const double a = abs_gradient(p, c - 1), b = abs_gradient(p, c), d = abs_gradient(p, c + 1);
+  const double den = a - 2.0 * b + d;
+  return c + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - d) / den, -0.5, 0.5) : 0.0);
+}
+
 // The outline beyond a lit limb's strip, from the edge at `c0` (the strongest
 // gradient near the Hough edge) on the `outward` side (-1 left, +1 right). A
 // cylinder lit from behind one side shades up (or down) to its limb: the grey
@@ -40,10 +52,7 @@ double limb_outline(const uchar* p, int cols, int c0, int outward, double reach_
         (turn < 0 || -sense * g(t) > -sense * g(turn)))
       turn = t;
   }
-  if (turn < 0) return NAN;
-  const double a = std::abs(g(turn - 1)), b = std::abs(g(turn)), d = std::abs(g(turn + 1));
-  const double den = a - 2.0 * b + d;
-  return turn + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - d) / den, -0.5, 0.5) : 0.0);
+  return turn < 0 ? NAN : refine_peak(p, turn);
 }
 
 // Sub-pixel column of the tower's outline on one row near x0 (the Hough edge).
@@ -68,12 +77,7 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side,
   const int hi = std::min(img.cols - 2, static_cast<int>(std::ceil(x0 + right_reach)));
   if (hi - lo < 2) return;
   const uchar* p = img.ptr<uchar>(row);
-  auto g = [&](int c) { return std::abs(0.5 * (static_cast<int>(p[c + 1]) - p[c - 1])); };
-  auto refine = [&](int c) {
-    const double a = g(c - 1), b = g(c), d = g(c + 1);
-    const double den = a - 2.0 * b + d;
-    return c + (std::abs(den) > 1e-9 ? std::clamp(0.5 * (a - d) / den, -0.5, 0.5) : 0.0);
-  };
+  auto g = [&](int c) { return abs_gradient(p, c); };
   auto mean = [&](int from, int to) {  // inclusive, clipped to the row
     from = std::max(from, 0), to = std::min(to, img.cols - 1);
     if (to < from) return static_cast<double>(NAN);
@@ -102,13 +106,13 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side,
       const double strip = outward < 0 ? mean(c + 2, edge - 1) : mean(edge + 1, c - 2);
       const double outside = outward < 0 ? mean(c - 4, c - 2) : mean(c + 2, c + 4);
       if (std::isfinite(strip) && std::isfinite(outside) && std::abs(strip - outside) >= min_step) {
-        outline = refine(c);
+        outline = refine_peak(p, c);
         break;
       }
     }
   }
   if (best >= 0) {
-    near = refine(best);
+    near = refine_peak(p, best);
     if (side != 0) {
       const double limb = limb_outline(p, img.cols, best, side, outward_px, min_gradient);
       if (std::isfinite(limb)) near = limb;

@@ -164,10 +164,11 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, const Search
   r.tower_index = index;
   auto clock = std::chrono::steady_clock::now();
   extend_top(tower, size.height);
-  const float fallback = hint.tower_width_px > 1.f
-                             ? hint.tower_width_px
-                             : static_cast<float>(params_.fallback_width_frac * size.height);
-  r.scale_px = tower.two_edges && tower.width_at_top_px > 1.f ? tower.width_at_top_px : fallback;
+  const float one_edge_width = hint.tower_width_px > 1.f
+                                   ? hint.tower_width_px
+                                   : static_cast<float>(params_.fallback_width_frac * size.height);
+  r.scale_px =
+      tower.two_edges && tower.width_at_top_px > 1.f ? tower.width_at_top_px : one_edge_width;
   r.hub_guess = tower.top;
   cv::Point2f converged;
   if (find_convergence(r.lines, excluded_, tower, r.scale_px, size.height, params_.convergence,

@@ -58,6 +58,17 @@ TowerEdges truth_edges(const GroundTruth& gt, int height) {
   return edges;
 }
 
+// A tower whose Hough edges are vertical at columns `left` and `right`, from row `top` down
+// to the bottom of a 270-row frame.
+Tower two_edge_tower(float left, float right, float top) {
+  Tower tower;
+  tower.left = {{left, 269.f}, {left, top}};
+  tower.right = {{right, 269.f}, {right, top}};
+  tower.two_edges = true;
+  tower.top = {0.5f * (left + right), top};
+  return tower;
+}
+
 }  // namespace
 
 TEST(Estimation, TowerEdgesAreFittedToSubPixel) {
@@ -237,11 +248,7 @@ TEST(Estimation, LitLimbOutlineIsTheStepAfterTheRamp) {
       row[x] = static_cast<uchar>(x < 116 ? 80 : 80 + (x - 115) * 8);
   }
   cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
-  Tower tower;
-  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
-  tower.right = {{124.f, 269.f}, {124.f, 100.f}};  // Hough took the ramp
-  tower.two_edges = true;
-  tower.top = {100.f, 100.f};
+  Tower tower = two_edge_tower(100.f, 124.f, 100.f);  // on the right, Hough took the ramp
   TowerEdges edges;
   ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
   EXPECT_NEAR(edges.left.x_at(180.0), 99.5, 0.3);  // a plain step stays where it is
@@ -265,11 +272,7 @@ TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {
   const std::vector<cv::Point> blade = {{60, 100}, {80, 100}, {95, 269}, {75, 269}};
   cv::fillConvexPoly(grey, blade, cv::Scalar(200));
   cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
-  Tower tower;
-  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
-  tower.right = {{130.f, 269.f}, {130.f, 100.f}};
-  tower.two_edges = true;
-  tower.top = {100.f, 100.f};
+  const Tower tower = two_edge_tower(100.f, 130.f, 100.f);
   TowerEdges edges;
   ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
   EXPECT_NEAR(edges.left.x_at(180.0), 99.5, 0.3);
@@ -284,12 +287,7 @@ TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
   cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
   Detection d;
   d.found = true;
-  d.towers.emplace_back();
-  Tower& tower = d.towers.back();
-  tower.left = {{200.f, 269.f}, {200.f, 100.f}};
-  tower.right = {{208.f, 269.f}, {208.f, 100.f}};
-  tower.two_edges = true;
-  tower.top = {204.f, 100.f};
+  d.towers.push_back(two_edge_tower(200.f, 208.f, 100.f));
   d.tower_index = 0;
   d.hub = {204.f, 92.f};
   for (const double deg : {0.0, 120.0, 240.0}) {
@@ -317,11 +315,8 @@ TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   cv::rectangle(grey, cv::Rect(100, 100, 30, 170), cv::Scalar(170), cv::FILLED);
   cv::rectangle(grey, cv::Rect(115, 100, 17, 100), cv::Scalar(230), cv::FILLED);
   cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
-  Tower tower;
-  tower.left = {{100.f, 269.f}, {100.f, 100.f}};
+  Tower tower = two_edge_tower(100.f, 130.f, 100.f);
   tower.right = {{130.f, 269.f}, {130.f, 205.f}};
-  tower.two_edges = true;
-  tower.top = {100.f, 100.f};
   tower.left_rows = {100.f, 269.f};
   tower.right_rows = {205.f, 269.f};
   TowerEdges edges;
