@@ -60,6 +60,10 @@ def main():
                                   ("yaw", "yaw_deg", "true_yaw_deg", "deg")):
         fig, ax = plt.subplots(figsize=(8, 3.5))
         ax.plot(t, [number(r[true]) for r in rows], "k-", linewidth=1.5, label="truth")
+        measured = est.replace("_m", "_measured_m") if name == "distance" else "yaw_measured_deg"
+        if measured in rows[0]:  # logs of the pipeline flights have no per-frame measurements
+            ax.plot(t, [number(r[measured]) for r in rows], ".", color="0.6", markersize=2,
+                    label="each frame's measurement")
         ax.plot(t, [number(r[est]) for r in rows], ".", color="tab:blue", markersize=3, label="filtered estimate")
         ax.set_xlabel("time (s)")
         ax.set_ylabel(f"{name} ({unit})")

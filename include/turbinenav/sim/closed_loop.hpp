@@ -37,9 +37,13 @@ struct LoopSample {
   Task task;
   bool detected;
   bool fresh;  // the tracker accepted this frame's detection
-  double distance_m, true_distance_m;
+  double distance_m, true_distance_m;  // filtered
   double yaw_deg, true_yaw_deg;
   Command command;
+  // This frame's own measurements, before the filters (NaN when not measured), and why the
+  // range was not.
+  double distance_measured_m, yaw_measured_deg;
+  const char* range_reason;
 };
 
 struct LoopResult {
