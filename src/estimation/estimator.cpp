@@ -134,10 +134,18 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
       complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, params, e);
   }
   e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
-  if (e.range.ok() && d.found &&
-      widest_solid_chord_px(d) > params.max_chord_to_tower * e.range.width_at_top_px) {
-    e.range = RangeEstimate{};
-    e.range.reason = "narrower-than-blades";
+  if (e.range.ok() && d.found) {
+    const double chord = widest_solid_chord_px(d);
+    const char* wrong = nullptr;
+    if (chord > params.max_chord_to_tower * e.range.width_at_top_px)
+      wrong = "narrower-than-blades";
+    else if (chord > 0.0 && chord < params.min_chord_to_tower * e.range.width_at_top_px &&
+             std::abs(e.range.taper_excess) > params.max_taper_excess)
+      wrong = "blade-edge-in-pair";
+    if (wrong) {
+      e.range = RangeEstimate{};
+      e.range.reason = wrong;
+    }
   }
   if (d.found) {
     e.yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, e.range.distance_m, e.range.sigma_m,

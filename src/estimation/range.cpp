@@ -30,15 +30,19 @@ RangeEstimate range_from_tower(const TowerEdges& edges, double top_y, double pit
   const double pitch = deg2rad(pitch_deg);
   const Ray top = ray_through(edges.axis_at(top_y), top_y, pitch, camera);
   constexpr int kRows = 24;
-  double sum = 0.0;
+  double sum = 0.0, sum_yv = 0.0, sum_yy = 0.0;
+  const double y_mid = 0.5 * (edges.y_from + edges.y_to);
   for (int i = 0; i < kRows; ++i) {
     const double y = edges.y_from + (edges.y_to - edges.y_from) * (i + 0.5) / kRows;
     const Ray ray = ray_through(edges.axis_at(y), y, pitch, camera);
     const double v =
         edges.width_at(y) * ray.g * ray.cos_phi - camera.fx * turbine.taper() * (top.h - ray.h);
     sum += v;
+    sum_yv += (y - y_mid) * v;
+    sum_yy += (y - y_mid) * (y - y_mid);
   }
   const double f_d_top_over_d = sum / kRows;  // f D_top / d
+  r.taper_excess = sum_yy > 0.0 ? sum_yv / sum_yy : NAN;
   if (!(f_d_top_over_d > 0.5)) {
     r.reason = "too-narrow";
     return r;

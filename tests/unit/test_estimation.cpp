@@ -308,6 +308,55 @@ TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
 }
 
+// A blade pointing down in front of the tower, as grey as it, takes the place of one of the
+// tower's edges: the pair is wider than the blades' chord, and its width grows down the rows
+// faster than the tower's taper (flight 28 of the closed loop backed away to 60 m on it).
+TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
+  auto detection = [](float right_top, float right_bottom, double chord_px) {
+    Detection d;
+    d.found = true;
+    d.towers.push_back(two_edge_tower(100.f, right_bottom, 100.f));
+    d.towers.back().right = {{right_bottom, 269.f}, {right_top, 100.f}};
+    d.tower_index = 0;
+    d.hub = {125.f, 92.f};
+    for (const double deg : {0.0, 120.0, 240.0}) {
+      BladeAxis a;
+      a.point = d.hub;
+      a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
+      a.solid = true;
+      a.chord_px = chord_px;
+      d.axes.push_back(a);
+    }
+    return d;
+  };
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const TurbineModel turbine;
+  cv::Mat paired(270, 480, CV_8UC1, cv::Scalar(90));
+  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {160, 269}, {100, 269}};
+  cv::fillConvexPoly(paired, silhouette, cv::Scalar(170));
+  cv::GaussianBlur(paired, paired, cv::Size(5, 5), 1.0);
+  // Blades of 36 px under a 45 px "tower" whose width grows 0.09 px a row (the taper's 0.02).
+  FrameEstimate e = estimate_frame(detection(145.f, 160.f, 36.0), paired, 0.0, 0.0, k, turbine);
+  EXPECT_GT(range_from_tower(e.tower_edges, 100.0, 0.0, k, turbine).taper_excess, 0.05);
+  EXPECT_STREQ(e.range.reason, "blade-edge-in-pair");
+  // Blades as wide as it: a pair that widens so may still be the tower, bent by a hill.
+  e = estimate_frame(detection(145.f, 160.f, 52.0), paired, 0.0, 0.0, k, turbine);
+  EXPECT_TRUE(e.range.ok()) << e.range.reason;
+  // As wide as before, but tapering as a tower does: measured.
+  cv::Mat tower(270, 480, CV_8UC1, cv::Scalar(90));
+  const float bottom = 145.f + static_cast<float>(turbine.taper() * 169.0);
+  const std::vector<cv::Point2f> outline = {{100.f, 100.f}, {145.f, 100.f}, {bottom, 269.f},
+                                            {100.f, 269.f}};
+  std::vector<cv::Point> pixels;
+  for (const cv::Point2f& q : outline)
+    pixels.emplace_back(cvRound(q.x), cvRound(q.y));
+  cv::fillConvexPoly(tower, pixels, cv::Scalar(170));
+  cv::GaussianBlur(tower, tower, cv::Size(5, 5), 1.0);
+  e = estimate_frame(detection(145.f, bottom, 36.0), tower, 0.0, 0.0, k, turbine);
+  EXPECT_TRUE(e.range.ok()) << e.range.reason;
+  EXPECT_LT(std::abs(e.range.taper_excess), 0.03);
+}
+
 TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   // A tower 30 px wide; a bright blade in front hides its right edge above row 200, its own
   // edge 2 px farther right. Hough saw the tower's right edge below the blade only.

@@ -50,6 +50,14 @@ struct EstimatorParams {
   // from nearer the rotor than the tower: a "tower" narrower than the blades by more than
   // this is a wrong pair of edges (a shading line and one limb), and its range reads long.
   double max_chord_to_tower = 2.5;
+  // A blade's chord is about the tower top's diameter or more, and its edges lean degrees off
+  // the tower's: a pair of edges wider than the widest blade chord by this factor and widening
+  // down the rows this much faster (or slower) than the taper model says (px per row; 1.7 deg
+  // between the edges) is the tower's edge paired with the edge of a blade in front of it.
+  // Neither alone is enough: a hill or a blade across the tower bends a fit, and a stopped
+  // rotor's feathered blades look narrower than their chord.
+  double min_chord_to_tower = 0.9;
+  double max_taper_excess = 0.03;
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).
