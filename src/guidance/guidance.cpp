@@ -53,12 +53,18 @@ Command Guidance::step(const GuidanceInput& in) {
                          : task_ == Task::kT3 || task_ == Task::kArrived
                              ? p.yaw_tolerance_deg * (1.0 + p.hysteresis)
                              : p.yaw_tolerance_deg;
-  // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
-  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol;
-  const double dist_tol = task_ == Task::kArrived ? p.distance_tolerance_m * (1.0 + p.hysteresis)
-                                                  : p.distance_tolerance_m;
+  // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured. Nor can a
+  // filter whose latest measurement is well outside the tolerance: it lags a new level, or
+  // has blended two (a yaw of either sign), and its value is then one nobody measured.
+  const double leave = 1.0 + p.hysteresis;
+  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol ||
+                          std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave;
+  const double dist_tol =
+      task_ == Task::kArrived ? p.distance_tolerance_m * leave : p.distance_tolerance_m;
   const double distance_error = in.distance_m - p.desired_distance_m;
-  const bool off_distance = !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol;
+  const bool off_distance =
+      !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol ||
+      std::abs(in.distance_last_measured_m - p.desired_distance_m) > p.distance_tolerance_m * leave;
 
   if (outside) {
     task_ = Task::kT1;

@@ -132,6 +132,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.hub_y = f.hub.y();
   in.distance_m = f.distance_m;
   in.yaw_deg = f.yaw_deg;
+  in.distance_last_measured_m = distance_.last_used();
+  in.yaw_last_measured_deg = yaw_.last_used();
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;

@@ -5,7 +5,7 @@
 namespace turbinenav {
 
 void ScalarFilter::restart(double time_s, double z, double sigma) {
-  value_ = z;
+  value_ = last_used_ = z;
   variance_ = sigma * sigma;
   time_s_ = last_measurement_s_ = time_s;
   net_rejections_ = rejected_count_ = 0;
@@ -48,6 +48,7 @@ bool ScalarFilter::update(double time_s, double z, double sigma) {
   }
   const double gain = variance_ / spread;
   value_ += gain * innovation;
+  last_used_ = z;
   variance_ *= 1.0 - gain;
   last_measurement_s_ = time_s;
   if (net_rejections_ > 0) --net_rejections_;

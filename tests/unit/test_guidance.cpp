@@ -120,6 +120,32 @@ TEST(Guidance, AlignmentHasABandSoNoisyYawDoesNotChatter) {
   EXPECT_EQ(g.task(), Task::kT2);
 }
 
+// A yaw filter that has just taken +7 and +9 after a run of -10 reads about +1: a value
+// nobody measured. Arrival waits for the measurements to agree (closed-loop flight 5 declared
+// ARRIVED on such a blend, 9 degrees off the axis).
+TEST(Guidance, ArrivalWaitsForTheLatestMeasurementsToAgree) {
+  Guidance g;
+  GuidanceInput blended = seen(0.0, 0.0, 30.0, 1.0);
+  blended.yaw_last_measured_deg = 8.0;
+  blended.distance_last_measured_m = 30.2;
+  const Command c = g.step(blended);
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_GT(c.right, 0.0);  // toward the filter's side of the axis, gently
+  blended.yaw_last_measured_deg = 2.0;
+  blended.distance_last_measured_m = 33.0;  // the range too
+  g.step(blended);
+  EXPECT_EQ(g.task(), Task::kT3);
+  blended.distance_last_measured_m = 30.9;
+  g.step(blended);
+  EXPECT_EQ(g.task(), Task::kArrived);
+  blended.yaw_last_measured_deg = -6.0;  // within the band that keeps ARRIVED
+  g.step(blended);
+  EXPECT_EQ(g.task(), Task::kArrived);
+  blended.yaw_last_measured_deg = -7.0;
+  g.step(blended);
+  EXPECT_EQ(g.task(), Task::kT2);
+}
+
 TEST(Guidance, FallsBackToAHigherTaskTheMomentItsConditionBreaks) {
   Guidance g;
   g.step(seen(0.0, 0.0, 50.0, 1.0));

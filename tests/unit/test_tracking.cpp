@@ -132,6 +132,20 @@ TEST(ScalarFilter, FollowsARealStepAndForgetsAfterAGap) {
   EXPECT_TRUE(std::isnan(filter.value()));
 }
 
+TEST(ScalarFilter, KnowsTheLatestMeasurementItTook) {
+  ScalarFilter f;
+  EXPECT_TRUE(std::isnan(f.last_used()));
+  f.update(0.0, -10.0, 2.0);
+  f.update(0.1, -9.0, 2.0);
+  EXPECT_DOUBLE_EQ(f.last_used(), -9.0);
+  f.update(0.2, 40.0, 2.0);  // rejected: not taken
+  EXPECT_DOUBLE_EQ(f.last_used(), -9.0);
+  f.update(0.3, NAN, 2.0);
+  EXPECT_DOUBLE_EQ(f.last_used(), -9.0);
+  f.update(10.0, NAN, 2.0);  // after the gap it knows nothing
+  EXPECT_TRUE(std::isnan(f.last_used()));
+}
+
 TEST(ScalarFilter, LeavesAWrongFirstLevelThoughItSometimesRecurs) {
   // Started on a wrong reading (a shading line taken for the tower's outline),
   // then two good readings for every wrong one: the filter must end on the good level.

@@ -46,7 +46,9 @@ struct GuidanceInput {
   double hub_x = NAN, hub_y = NAN;  // tracked hub, pixels
   double distance_m = NAN;          // filtered; NaN when unknown
   double yaw_deg = NAN;             // filtered; NaN when unknown
-  int width = 0, height = 0;        // frame size
+  // The latest measurements the filters took (NaN when unknown): arrival needs them to agree.
+  double distance_last_measured_m = NAN, yaw_last_measured_deg = NAN;
+  int width = 0, height = 0;  // frame size
   double focal_px = 0.0;
 };
 

@@ -33,6 +33,9 @@ class ScalarFilter {
   double value() const { return initialised_ ? value_ : NAN; }
   double sigma() const { return initialised_ ? std::sqrt(variance_) : NAN; }
   bool last_rejected() const { return last_rejected_; }
+  // The latest measurement it took (NaN when value() is): while it moves to a new level the
+  // value lags, or sits between the old level and the new.
+  double last_used() const { return initialised_ ? last_used_ : NAN; }
 
  private:
   void restart(double time_s, double z, double sigma);
@@ -41,6 +44,7 @@ class ScalarFilter {
   bool initialised_ = false;
   double value_ = 0.0, variance_ = 0.0;
   double time_s_ = 0.0, last_measurement_s_ = 0.0;
+  double last_used_ = NAN;
   bool last_rejected_ = false;
   int net_rejections_ = 0;
   std::array<double, 32> rejected_{};  // the latest rejected measurements, a ring
