@@ -28,7 +28,8 @@ autopilot="mavlinksink device=${AUTOPILOT:-/dev/ttyAMA0} baud=${BAUD:-921600}"
 exec gst-launch-1.0 -e \
   $camera ! video/x-raw,width=${size%x*},height=${size#*x},framerate=$fps/1 ! videoconvert ! \
   video/x-raw,format=I420 ! \
-  turbinenav hfov=${HFOV:-62} overlay=true telemetry-location="$telemetry" ! tee name=t \
+  turbinenav hfov=${HFOV:-62} overlay=true commands-flown=true telemetry-location="$telemetry" ! \
+  tee name=t \
   t. ! queue max-size-buffers=2 leaky=downstream ! $autopilot \
   t. ! queue max-size-buffers=4 leaky=downstream ! \
   vp8enc deadline=1 cpu-used=8 target-bitrate=${BITRATE:-1500000} keyframe-max-dist=30 ! \

@@ -100,6 +100,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.distance_filter.gate_sigma)},
     {"yaw-gate", "Yaw measurements beyond this many sigmas are rejected", 1.0, 100.0,
      FIELD(double, nav.yaw_filter.gate_sigma)},
+    {"response-time", "With commands-flown: time constant of the UAV reaching a commanded speed (s)",
+     0.05, 30.0, FIELD(double, nav.response_time_s)},
     // Guidance.
     {"desired-distance", "Inspection start: horizontal distance to the tower axis (m)", 1.0, 1000.0,
      FIELD(double, nav.guidance.desired_distance_m)},
@@ -154,6 +156,10 @@ const FieldSpec<ElementSettings, bool> kBools[] = {
      true, FIELD(bool, gimbal)},
     {"overlay", "Draw tower, blades, hub, target box, task and command over the video", false, true,
      FIELD(bool, overlay)},
+    {"commands-flown",
+     "The autopilot flies the commands (mavlinksink downstream): the distance and yaw filters "
+     "expect the motion they ask for. Off for recorded video",
+     false, true, FIELD(bool, nav.commands_flown)},
 };
 
 #undef FIELD

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "turbinenav/angles.hpp"
 #include "turbinenav/tracking/camera_turn.hpp"
 
 namespace turbinenav {
@@ -35,6 +36,7 @@ void Navigator::reset() {
   frame_ = NavFrame{};
   frames_since_full_search_ = 0;
   last_time_s_ = last_yaw_rate_dps_ = NAN;
+  expected_forward_ = expected_right_ = 0.0;
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -67,6 +69,19 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
         pixel_after_turn(work_camera, roll_deg, pitch_deg, mean_rate * (time_s - last_time_s_), p) -
         p);
   }
+  // The velocity the last command is bringing the UAV to, reached with a first-order lag.
+  double distance_rate = 0.0, yaw_rate = 0.0;
+  if (params_.commands_flown && time_s > last_time_s_) {
+    const double k =
+        1.0 - std::exp(-(time_s - last_time_s_) / std::max(params_.response_time_s, 1e-3));
+    expected_forward_ += k * (frame_.command.forward - expected_forward_);
+    expected_right_ += k * (frame_.command.right - expected_right_);
+    // Forward closes on the tower the camera looks at; sideways swings the UAV about it, toward
+    // the rotor axis when the guidance moves it by the yaw's sign (T2).
+    distance_rate = -expected_forward_;
+    const double range = distance_.value();
+    if (range > 0.0) yaw_rate = -rad2deg(expected_right_ / range);
+  }
   last_time_s_ = time_s;
   last_yaw_rate_dps_ = yaw_rate_dps;
 
@@ -93,9 +108,10 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
-  distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m);
+  distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
+                   distance_rate);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
-              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg));
+              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), yaw_rate);
 
   NavFrame& f = frame_;
   f = NavFrame{};

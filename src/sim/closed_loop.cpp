@@ -43,6 +43,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
   SceneRenderer renderer;
   NavigatorParams nav_params = params.navigator;
   nav_params.turbine = model;
+  nav_params.commands_flown = true;
   Navigator navigator(nav_params);
   cv::Mat bgr, grey;
   GroundTruth truth;

@@ -12,7 +12,7 @@ void ScalarFilter::restart(double time_s, double z, double sigma) {
   initialised_ = true;
 }
 
-bool ScalarFilter::update(double time_s, double z, double sigma) {
+bool ScalarFilter::update(double time_s, double z, double sigma, double rate) {
   last_rejected_ = false;
   const bool usable = std::isfinite(z) && sigma > 0.0 && std::isfinite(sigma);
   if (initialised_ && (!(time_s >= time_s_) || time_s - last_measurement_s_ > params_.max_gap_s))
@@ -23,6 +23,7 @@ bool ScalarFilter::update(double time_s, double z, double sigma) {
     return true;
   }
   const double q = params_.process_sigma_per_s;
+  if (std::isfinite(rate)) value_ += rate * (time_s - time_s_);
   variance_ += q * q * (time_s - time_s_);
   time_s_ = time_s;
   if (!usable) return false;

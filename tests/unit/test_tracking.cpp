@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "turbinenav/scene/camera.hpp"
@@ -144,6 +145,34 @@ TEST(ScalarFilter, KnowsTheLatestMeasurementItTook) {
   EXPECT_DOUBLE_EQ(f.last_used(), -9.0);
   f.update(10.0, NAN, 2.0);  // after the gap it knows nothing
   EXPECT_TRUE(std::isnan(f.last_used()));
+}
+
+// Closing at 2 m/s, the range measured twice a second to 0.3 m: told the rate, the filter keeps
+// up; not told, it falls behind by twice as much, and where wrong readings come in between
+// (closed-loop start 49) the lag grows until it rejects the truth: that start flew 6 m past
+// the inspection point.
+TEST(ScalarFilter, ExpectsAKnownMotion) {
+  const ScalarFilterParams p{1.5, 3.5, 15, 3.0};
+  ScalarFilter told(p), blind(p);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  double sq_told = 0.0, sq_blind = 0.0;
+  int rejected_told = 0, rejected_blind = 0, n = 0;
+  for (int i = 0; i < 150; ++i) {
+    const double t = 0.1 * i, truth = 60.0 - 2.0 * t;
+    const double z = i % 5 == 0 ? truth + noise(rng) : NAN;
+    told.update(t, z, 0.3, -2.0);
+    blind.update(t, z, 0.3);
+    rejected_told += told.last_rejected(), rejected_blind += blind.last_rejected();
+    if (i < 20) continue;
+    sq_told += std::pow(told.value() - truth, 2), sq_blind += std::pow(blind.value() - truth, 2);
+    ++n;
+  }
+  std::printf("rms error told %.2f m, blind %.2f m; rejected %d and %d of 30\n",
+              std::sqrt(sq_told / n), std::sqrt(sq_blind / n), rejected_told, rejected_blind);
+  EXPECT_LT(std::sqrt(sq_told / n), 0.5);
+  EXPECT_EQ(rejected_told, 0);
+  EXPECT_GT(std::sqrt(sq_blind / n), 2.0 * std::sqrt(sq_told / n));
 }
 
 TEST(ScalarFilter, LeavesAWrongFirstLevelThoughItSometimesRecurs) {

@@ -28,6 +28,11 @@ struct NavigatorParams {
   ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
+  // Whether the commands move the camera (the autopilot flies them): the distance and yaw
+  // filters then expect the motion they ask for, the UAV reaching a commanded velocity with
+  // this time constant, instead of lagging behind it by many seconds. Off for recorded video.
+  bool commands_flown = false;
+  double response_time_s = 1.0;
   GuidanceParams guidance;
   TurbineModel turbine;
   // Taller frames are searched downscaled (area average over the smallest
@@ -115,6 +120,8 @@ class Navigator {
   WorkScale scale_;
   int frames_since_full_search_ = 0;
   double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;
+  // The UAV's expected velocity from the commands given (body frame forward and right, m/s).
+  double expected_forward_ = 0.0, expected_right_ = 0.0;
 };
 
 }  // namespace turbinenav

@@ -24,9 +24,10 @@ class ScalarFilter {
   explicit ScalarFilter(const ScalarFilterParams& params = {}) : params_(params) {}
 
   void set_params(const ScalarFilterParams& params) { params_ = params; }
-  // Predicts to `time_s`; fuses `measurement` when it is finite and its sigma positive.
-  // Returns whether it was used.
-  bool update(double time_s, double measurement, double sigma);
+  // Predicts to `time_s`, the value moving at `rate` (units/s) where the cause is known (the
+  // UAV's own motion); fuses `measurement` when it is finite and its sigma positive. Returns
+  // whether it was used.
+  bool update(double time_s, double measurement, double sigma, double rate = 0.0);
   void reset() { initialised_ = false; }
 
   // NaN until the first measurement, and after a gap longer than max_gap_s.
