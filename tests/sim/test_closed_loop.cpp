@@ -83,9 +83,9 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level as a guard, only ever raised: 7 of 12 since the track's range scales the
-  // search close up, but start 5 arrives 1.5 m short, on the tolerance, so 6 is guarded. A
-  // shortened run (the sanitizers') checks the safety of its flights only.
+  // Today's level as a guard, only ever raised: 6 of 12 (7 in session 10, when start 5 arrived
+  // on a yaw filter's blend of readings of both signs; arrival now waits for the latest reading
+  // to agree). A shortened run (the sanitizers') checks the safety of its flights only.
   if (kRuns == 12) {
     EXPECT_GE(arrived, 6);
   }
