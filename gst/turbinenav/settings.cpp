@@ -100,8 +100,9 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.distance_filter.gate_sigma)},
     {"yaw-gate", "Yaw measurements beyond this many sigmas are rejected", 1.0, 100.0,
      FIELD(double, nav.yaw_filter.gate_sigma)},
-    {"response-time", "With commands-flown: time constant of the UAV reaching a commanded speed (s)",
-     0.05, 30.0, FIELD(double, nav.response_time_s)},
+    {"response-time",
+     "With commands-flown: time constant of the UAV reaching a commanded speed (s)", 0.05, 30.0,
+     FIELD(double, nav.response_time_s)},
     // Guidance.
     {"desired-distance", "Inspection start: horizontal distance to the tower axis (m)", 1.0, 1000.0,
      FIELD(double, nav.guidance.desired_distance_m)},

@@ -69,6 +69,24 @@ Tower two_edge_tower(float left, float right, float top) {
   return tower;
 }
 
+// A detection of `tower` with a hub at `hub` and three solid blade axes `chord_px` wide.
+Detection rotor_over(const Tower& tower, cv::Point2f hub, double chord_px) {
+  Detection d;
+  d.found = true;
+  d.towers.push_back(tower);
+  d.tower_index = 0;
+  d.hub = hub;
+  for (const double deg : {0.0, 120.0, 240.0}) {
+    BladeAxis a;
+    a.point = hub;
+    a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
+    a.solid = true;
+    a.chord_px = chord_px;
+    d.axes.push_back(a);
+  }
+  return d;
+}
+
 }  // namespace
 
 TEST(Estimation, TowerEdgesAreFittedToSubPixel) {
@@ -285,19 +303,7 @@ TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
   cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
   cv::rectangle(grey, cv::Rect(200, 100, 8, 170), cv::Scalar(170), cv::FILLED);
   cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
-  Detection d;
-  d.found = true;
-  d.towers.push_back(two_edge_tower(200.f, 208.f, 100.f));
-  d.tower_index = 0;
-  d.hub = {204.f, 92.f};
-  for (const double deg : {0.0, 120.0, 240.0}) {
-    BladeAxis a;
-    a.point = d.hub;
-    a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
-    a.solid = true;
-    a.chord_px = 40.0;
-    d.axes.push_back(a);
-  }
+  Detection d = rotor_over(two_edge_tower(200.f, 208.f, 100.f), {204.f, 92.f}, 40.0);
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   FrameEstimate e = estimate_frame(d, grey, 0.0, 0.0, k, TurbineModel{});
   EXPECT_FALSE(e.range.ok());
@@ -313,21 +319,9 @@ TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
 // faster than the tower's taper (flight 28 of the closed loop backed away to 60 m on it).
 TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
   auto detection = [](float right_top, float right_bottom, double chord_px) {
-    Detection d;
-    d.found = true;
-    d.towers.push_back(two_edge_tower(100.f, right_bottom, 100.f));
-    d.towers.back().right = {{right_bottom, 269.f}, {right_top, 100.f}};
-    d.tower_index = 0;
-    d.hub = {125.f, 92.f};
-    for (const double deg : {0.0, 120.0, 240.0}) {
-      BladeAxis a;
-      a.point = d.hub;
-      a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
-      a.solid = true;
-      a.chord_px = chord_px;
-      d.axes.push_back(a);
-    }
-    return d;
+    Tower tower = two_edge_tower(100.f, right_bottom, 100.f);
+    tower.right = {{right_bottom, 269.f}, {right_top, 100.f}};
+    return rotor_over(tower, {125.f, 92.f}, chord_px);
   };
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const TurbineModel turbine;
@@ -345,8 +339,8 @@ TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
   // As wide as before, but tapering as a tower does: measured.
   cv::Mat tower(270, 480, CV_8UC1, cv::Scalar(90));
   const float bottom = 145.f + static_cast<float>(turbine.taper() * 169.0);
-  const std::vector<cv::Point2f> outline = {{100.f, 100.f}, {145.f, 100.f}, {bottom, 269.f},
-                                            {100.f, 269.f}};
+  const std::vector<cv::Point2f> outline = {
+      {100.f, 100.f}, {145.f, 100.f}, {bottom, 269.f}, {100.f, 269.f}};
   std::vector<cv::Point> pixels;
   for (const cv::Point2f& q : outline)
     pixels.emplace_back(cvRound(q.x), cvRound(q.y));

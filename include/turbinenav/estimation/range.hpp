@@ -21,8 +21,8 @@ namespace turbinenav {
 
 struct RangeEstimate {
   double distance_m = NAN;
-  double sigma_m = NAN;             // from the edges' fit residuals
-  double width_at_top_px = NAN;     // the width the tower would have at its top row
+  double sigma_m = NAN;          // from the edges' fit residuals
+  double width_at_top_px = NAN;  // the width the tower would have at its top row
   // How much faster the width grows down the rows than the taper model says (px per row:
   // a tower's own is a few thousandths; a blade's edge paired with the tower's, several
   // hundredths).

@@ -36,7 +36,7 @@ struct LoopSample {
   double heading_deg;
   Task task;
   bool detected;
-  bool fresh;  // the tracker accepted this frame's detection
+  bool fresh;                          // the tracker accepted this frame's detection
   double distance_m, true_distance_m;  // filtered
   double yaw_deg, true_yaw_deg;
   Command command;
