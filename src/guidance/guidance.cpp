@@ -44,19 +44,18 @@ Command Guidance::step(const GuidanceInput& in) {
   if (bearing != 0.0) last_side_ = bearing > 0.0 ? 1.0 : -1.0;
 
   // A task already running holds until its condition is clearly met again.
-  const double keep = 1.0 - p.hysteresis;
+  const double keep = 1.0 - p.hysteresis, leave = 1.0 + p.hysteresis;
   const double box = task_ == Task::kT1 ? p.box_deg * keep : p.box_deg;
   const bool outside = std::abs(bearing) > box || std::abs(below) > box;
   // Alignment is left at tolerance x (1 - h) and entered again only past x (1 + h): a yaw
   // measurement a degree or two noisy must not bounce the UAV between T2, T3 and ARRIVED.
   const double yaw_tol = task_ == Task::kT2 ? p.yaw_tolerance_deg * keep
                          : task_ == Task::kT3 || task_ == Task::kArrived
-                             ? p.yaw_tolerance_deg * (1.0 + p.hysteresis)
+                             ? p.yaw_tolerance_deg * leave
                              : p.yaw_tolerance_deg;
   // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured. Nor can a
   // filter whose latest measurement is well outside the tolerance: it lags a new level, or
   // has blended two (a yaw of either sign), and its value is then one nobody measured.
-  const double leave = 1.0 + p.hysteresis;
   const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol ||
                           std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave;
   const double dist_tol =

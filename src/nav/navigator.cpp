@@ -70,7 +70,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
         p);
   }
   // The velocity the last command is bringing the UAV to, reached with a first-order lag.
-  double distance_rate = 0.0, yaw_rate = 0.0;
+  double distance_rate = 0.0, relative_yaw_rate = 0.0;  // of the range and the yaw, per second
   if (params_.commands_flown && time_s > last_time_s_) {
     const double k =
         1.0 - std::exp(-(time_s - last_time_s_) / std::max(params_.response_time_s, 1e-3));
@@ -80,7 +80,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     // the rotor axis when the guidance moves it by the yaw's sign (T2).
     distance_rate = -expected_forward_;
     const double range = distance_.value();
-    if (range > 0.0) yaw_rate = -rad2deg(expected_right_ / range);
+    if (range > 0.0) relative_yaw_rate = -rad2deg(expected_right_ / range);
   }
   last_time_s_ = time_s;
   last_yaw_rate_dps_ = yaw_rate_dps;
@@ -111,7 +111,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
-              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), yaw_rate);
+              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);
 
   NavFrame& f = frame_;
   f = NavFrame{};

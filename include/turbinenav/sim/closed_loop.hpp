@@ -26,7 +26,9 @@ struct LoopParams {
   double frame_rate_hz = 10.0;
   double max_time_s = 240.0;
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
-  NavigatorParams navigator;   // its turbine model is replaced by run_closed_loop's `model`
+  // Its turbine model is replaced by run_closed_loop's `model`, and commands_flown set: the
+  // simulated vehicle flies every command.
+  NavigatorParams navigator;
   VehicleParams vehicle;
 };
 
