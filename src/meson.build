@@ -29,6 +29,7 @@ core_sources = files(
   'draw/canvas.cpp',
   'draw/overlay.cpp',
   'estimation/estimator.cpp',
+  'estimation/one_edge_yaw.cpp',
   'estimation/other_tower_edge.cpp',
   'estimation/range.cpp',
   'estimation/tower_edges.cpp',

@@ -8,6 +8,7 @@
 
 #include "rendered.hpp"
 #include "turbinenav/estimation/estimator.hpp"
+#include "turbinenav/estimation/one_edge_yaw.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -194,6 +195,57 @@ TEST(Estimation, FarOffTheAxisTheRotorsShapeJoinsTheGap) {
   ASSERT_TRUE(n.estimate.yaw.ok());
   EXPECT_NEAR(n.estimate.yaw.yaw_deg, n.frame.truth.yaw_deg, 3.0);
   EXPECT_GT(n.estimate.yaw.sigma_deg, 0.0);
+}
+
+TEST(Estimation, OneTowerEdgeGivesTheYawOnAKnownRange) {
+  for (double distance : {30.0, 55.0, 80.0}) {
+    for (double yaw : {-20.0, -6.0, 4.0, 15.0}) {
+      const SceneSpec s = easy_view(distance, yaw);
+      const GroundTruth gt = compute_ground_truth(s);
+      const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
+      const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
+      const TurbineModel model = s.turbine.data_sheet();
+      const double d = gt.distance_tower_m;
+      // The range 5 % off, the yaw known to 5 degrees, the side unknown: either edge alone
+      // gives the yaw; the range's error costs tan(psi) / d of it per metre, little near the axis.
+      for (const EdgeLine* edge : {&edges.left, &edges.right}) {
+        const YawEstimate y = relative_yaw_from_one_edge(
+            hub, 0.5, *edge, 0, 1.05 * d, 3.0, gt.yaw_deg + 4.0, 5.0, s.intrinsics, model);
+        ASSERT_TRUE(y.ok()) << distance << " " << yaw;
+        EXPECT_EQ(y.source, YawEstimate::Source::kOneEdge);
+        EXPECT_NEAR(y.yaw_deg, gt.yaw_deg, 0.5 + 0.06 * std::abs(yaw)) << distance << " " << yaw;
+        EXPECT_GT(y.sigma_deg, 0.0);
+      }
+      // A known side gives the same; the wrong side's reading is far from any yaw known.
+      const YawEstimate left = relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, d, 1.0,
+                                                          gt.yaw_deg, 5.0, s.intrinsics, model);
+      ASSERT_TRUE(left.ok());
+      EXPECT_NEAR(left.yaw_deg, gt.yaw_deg, 1.0);
+      EXPECT_FALSE(relative_yaw_from_one_edge(hub, 0.5, edges.left, -1, d, 1.0, gt.yaw_deg, 5.0,
+                                              s.intrinsics, model)
+                       .ok());
+    }
+  }
+}
+
+TEST(Estimation, OneTowerEdgeGivesNoYawWhereTheYawKnownCannotTellItsSide) {
+  const SceneSpec s = easy_view(55.0, 5.0);
+  const GroundTruth gt = compute_ground_truth(s);
+  const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
+  const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
+  const TurbineModel model = s.turbine.data_sheet();
+  // Known only to 15 degrees, both sides' readings are inside the gate.
+  const YawEstimate vague = relative_yaw_from_one_edge(hub, 0.5, edges.left, 0, 55.0, 1.0, 0.0,
+                                                       15.0, s.intrinsics, model);
+  EXPECT_FALSE(vague.ok());
+  EXPECT_EQ(vague.status, YawEstimate::Status::kNoTowerAxis);
+  // Without a range, or a yaw known, there is nothing to place the axis with.
+  EXPECT_FALSE(
+      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, NAN, 1.0, 5.0, 2.0, s.intrinsics, model)
+          .ok());
+  EXPECT_FALSE(
+      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, 55.0, 1.0, NAN, 2.0, s.intrinsics, model)
+          .ok());
 }
 
 TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {

@@ -28,8 +28,9 @@ struct YawEstimate {
   enum class Status { kOk, kNoHub, kNoTowerAxis, kNoDistance, kOutOfDomain };
   Status status = Status::kNoHub;
   const char* reason() const;  // "ok", "no-hub", "no-tower-axis", "no-distance", "out-of-domain"
-  // What measured it: the gap (eq. 4), the rotor's shape, or both combined.
-  enum class Source { kNone, kGap, kRotorShape, kBoth };
+  // What measured it: the gap (eq. 4), the rotor's shape, both combined, or the gap to one
+  // tower edge on a range known before (one_edge_yaw.hpp).
+  enum class Source { kNone, kGap, kRotorShape, kBoth, kOneEdge };
   Source source = Source::kNone;
   bool ok() const { return std::isfinite(yaw_deg); }
 };
