@@ -75,15 +75,22 @@ Command Guidance::step(const GuidanceInput& in) {
       cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
   } else if (off_distance) {
     task_ = Task::kT3;
-    if (std::isfinite(distance_error))
+    if (std::isfinite(distance_error)) {
       cmd.forward = clamp_abs(p.forward_gain * distance_error, p.max_forward);
+    } else {
+      // Closer only, and only while even a range held sigmas shorter is still too far.
+      const double short_of = in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m -
+                              p.desired_distance_m - p.distance_tolerance_m;
+      if (short_of > 0.0) cmd.forward = std::min(p.forward_gain * short_of, p.max_forward);
+    }
   } else {
     task_ = Task::kArrived;
   }
   // Stale vision (a coasting track) may turn the camera but never move the UAV. Nor may a hub
   // whose tower has not been measured: a building's corner or a pylon's cross-arms can pass
   // for a rotor in one frame, and a turbine is only confirmed by its tower's width.
-  if (!in.fresh || !std::isfinite(in.distance_m)) cmd.forward = cmd.right = cmd.down = 0.0;
+  if (!in.fresh || !(std::isfinite(in.distance_m) || std::isfinite(in.held_distance_m)))
+    cmd.forward = cmd.right = cmd.down = 0.0;
   return cmd;
 }
 

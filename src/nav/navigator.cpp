@@ -37,6 +37,39 @@ void Navigator::reset() {
   frames_since_full_search_ = 0;
   last_time_s_ = last_yaw_rate_dps_ = NAN;
   expected_forward_ = expected_right_ = 0.0;
+  held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
+}
+
+void Navigator::hold_range(double time_s, double dt, double distance_rate) {
+  if (!tracker_.valid()) {
+    held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
+  } else if (std::isfinite(distance_.value())) {
+    held_range_m_ = distance_.value();
+    held_range_sigma_m_ = distance_.sigma();
+    held_range_since_s_ = time_s;
+  } else if (time_s - held_range_since_s_ <= params_.held_range_s) {
+    const double q = params_.distance_filter.process_sigma_per_s;
+    held_range_m_ += distance_rate * dt;
+    held_range_sigma_m_ = std::sqrt(held_range_sigma_m_ * held_range_sigma_m_ + q * q * dt);
+  } else {
+    held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
+  }
+}
+
+void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera) {
+  const TowerEdges& edges = estimate_.tower_edges;
+  const Tower* tower = d.tower();
+  if (!tower || edges.left.ok() == edges.right.ok() || !std::isfinite(yaw_.value())) return;
+  // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`.
+  const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
+  YawEstimate y = relative_yaw_from_one_edge(
+      d.hub, estimate_.hub_sigma_px, edges.left.ok() ? edges.left : edges.right, side,
+      held_range_m_, held_range_sigma_m_, yaw_.value(), yaw_.sigma(), work_camera, params_.turbine,
+      params_.one_edge_yaw);
+  if (!y.ok()) return;
+  // The gap's model error, as where both edges are seen (combine_yaw).
+  y.sigma_deg = std::hypot(y.sigma_deg, params_.estimator.gap_model_sigma_deg);
+  estimate_.yaw = y;
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -82,6 +115,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     const double range = distance_.value();
     if (range > 0.0) relative_yaw_rate = -rad2deg(expected_right_ / range);
   }
+  const double dt = time_s > last_time_s_ ? time_s - last_time_s_ : 0.0;
   last_time_s_ = time_s;
   last_yaw_rate_dps_ = yaw_rate_dps;
 
@@ -110,6 +144,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   const bool fresh = tracker_.measured();
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
+  hold_range(time_s, dt, distance_rate);
+  if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, work_camera);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
               std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);
 
@@ -147,6 +183,11 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.hub_x = f.hub.x();
   in.hub_y = f.hub.y();
   in.distance_m = f.distance_m;
+  // Recorded video does not move as commanded: there the held range only places the tower.
+  if (params_.commands_flown) {
+    in.held_distance_m = held_range_m_;
+    in.held_distance_sigma_m = held_range_sigma_m_;
+  }
   in.yaw_deg = f.yaw_deg;
   in.distance_last_measured_m = distance_.last_used();
   in.yaw_last_measured_deg = yaw_.last_used();

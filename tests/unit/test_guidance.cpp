@@ -62,6 +62,38 @@ TEST(Guidance, AnUnmeasuredTowerTurnsTheCameraButNeverMovesTheUav) {
   EXPECT_GT(g.step(seen(8.0, 6.0, 50.0, NAN)).down, 0.0);
 }
 
+TEST(Guidance, ARangeHeldFromBeforeAlignsButApproachesOnlyWhileSurelyFar) {
+  Guidance g;
+  // The tower's range lost (one edge seen), held from before: T2 moves sideways on the yaw.
+  GuidanceInput in = seen(0.0, 0.0, NAN, -12.0);
+  in.held_distance_m = 60.0;
+  in.held_distance_sigma_m = 2.0;
+  const Command align = g.step(in);
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_LT(align.right, 0.0);
+  // Aligned: T3 closes in while even 2 sigmas shorter the range is beyond the desired one ...
+  in.yaw_deg = in.yaw_last_measured_deg = 1.0;
+  const Command far = g.step(in);
+  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_GT(far.forward, 0.0);
+  // ... but not once that is no longer sure, and it never arrives or backs away on it.
+  in.held_distance_m = 38.0;
+  in.held_distance_sigma_m = 4.0;
+  EXPECT_FALSE(g.step(in).translates());
+  EXPECT_EQ(g.task(), Task::kT3);
+  in.held_distance_m = 30.0;
+  in.held_distance_sigma_m = 0.5;
+  EXPECT_FALSE(g.step(in).translates());
+  EXPECT_EQ(g.task(), Task::kT3);
+  in.held_distance_m = 20.0;
+  EXPECT_FALSE(g.step(in).translates());
+  // Nothing held: the hub alone moves nothing.
+  in.held_distance_m = in.held_distance_sigma_m = NAN;
+  in.yaw_deg = -12.0;
+  EXPECT_FALSE(g.step(in).translates());
+  EXPECT_EQ(g.task(), Task::kT2);
+}
+
 TEST(Guidance, T1HasHysteresisAtTheBoxEdge) {
   Guidance g;
   g.step(seen(5.0, 0.0, 50.0, 0.0));

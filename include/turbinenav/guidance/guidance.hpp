@@ -34,6 +34,7 @@ struct GuidanceParams {
   double climb_gain = 0.4;     // m/s per degree of elevation error
   double lateral_gain = 0.12;  // m/s per degree of relative yaw
   double forward_gain = 0.25;  // m/s per metre of distance error
+  double held_sigmas = 2.0;    // an approach on a held range stops this many of its sigmas short
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
@@ -45,7 +46,11 @@ struct GuidanceInput {
   bool fresh = false;               // this frame's detection updated it
   double hub_x = NAN, hub_y = NAN;  // tracked hub, pixels
   double distance_m = NAN;          // filtered; NaN when unknown
-  double yaw_deg = NAN;             // filtered; NaN when unknown
+  // The tracked hub's tower was measured, its range not known now but held on from before by
+  // the UAV's expected motion (the track unbroken since); NaN when not. It confirms the turbine
+  // for T1 and T2, and T3 approaches on it only to held_sigmas short of the desired distance.
+  double held_distance_m = NAN, held_distance_sigma_m = NAN;
+  double yaw_deg = NAN;  // filtered; NaN when unknown
   // The latest measurements the filters took (NaN when unknown): arrival needs them to agree.
   double distance_last_measured_m = NAN, yaw_last_measured_deg = NAN;
   int width = 0, height = 0;  // frame size

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "turbinenav/estimation/estimator.hpp"
+#include "turbinenav/estimation/one_edge_yaw.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/scene/camera.hpp"
@@ -28,6 +29,10 @@ struct NavigatorParams {
   ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
+  // Where the tower shows one edge, the yaw is read from it on the range of up to this long
+  // before (carried on by the expected motion, its sigma growing as the filter's would).
+  double held_range_s = 20.0;
+  OneEdgeYawParams one_edge_yaw;
   // Whether the commands move the camera (the autopilot flies them): the distance and yaw
   // filters then expect the motion they ask for, the UAV reaching a commanded velocity with
   // this time constant, instead of lagging behind it by many seconds. Off for recorded video.
@@ -105,10 +110,14 @@ class Navigator {
   // The last detection, in work-image coordinates (see work_scale).
   const Detection& detection() const { return detector_.last(); }
   const WorkScale& work_scale() const { return scale_; }
+  // This frame's estimates; its yaw may be read from one tower edge on the held range.
   const FrameEstimate& estimate() const { return estimate_; }
   const HubTracker& tracker() const { return tracker_; }
 
  private:
+  void hold_range(double time_s, double dt, double distance_rate);
+  void read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera);
+
   NavigatorParams params_;
   Detector detector_;
   HubTracker tracker_;
@@ -122,6 +131,8 @@ class Navigator {
   double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;
   // The UAV's expected velocity from the commands given (body frame forward and right, m/s).
   double expected_forward_ = 0.0, expected_right_ = 0.0;
+  // The range the one-edge yaw uses: the filtered one, held on after the filter lost it.
+  double held_range_m_ = NAN, held_range_sigma_m_ = NAN, held_range_since_s_ = NAN;
 };
 
 }  // namespace turbinenav
