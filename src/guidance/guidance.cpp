@@ -53,16 +53,18 @@ Command Guidance::step(const GuidanceInput& in) {
                          : task_ == Task::kT3 || task_ == Task::kArrived
                              ? p.yaw_tolerance_deg * leave
                              : p.yaw_tolerance_deg;
-  // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured. Nor can a
-  // filter whose latest measurement is well outside the tolerance: it lags a new level, or
-  // has blended two (a yaw of either sign), and its value is then one nobody measured.
-  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol ||
-                          std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave;
+  // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
+  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol;
   const double dist_tol =
       task_ == Task::kArrived ? p.distance_tolerance_m * leave : p.distance_tolerance_m;
   const double distance_error = in.distance_m - p.desired_distance_m;
-  const bool off_distance =
-      !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol ||
+  const bool off_distance = !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol;
+  // Nor is a filter whose latest measurement is well outside the tolerance at the inspection
+  // point: it lags a new level, or has blended two (a yaw of either sign), and its value is
+  // then one nobody measured. That keeps the UAV from arriving, not on the move: one noisy
+  // reading must not send an approach back to T2.
+  const bool latest_disagree =
+      std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave ||
       std::abs(in.distance_last_measured_m - p.desired_distance_m) > p.distance_tolerance_m * leave;
 
   if (outside) {
@@ -73,7 +75,7 @@ Command Guidance::step(const GuidanceInput& in) {
     task_ = Task::kT2;
     if (std::isfinite(in.yaw_deg))
       cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
-  } else if (off_distance) {
+  } else if (off_distance || latest_disagree) {
     task_ = Task::kT3;
     if (std::isfinite(distance_error)) {
       cmd.forward = clamp_abs(p.forward_gain * distance_error, p.max_forward);

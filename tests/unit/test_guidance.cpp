@@ -160,9 +160,11 @@ TEST(Guidance, ArrivalWaitsForTheLatestMeasurementsToAgree) {
   GuidanceInput blended = seen(0.0, 0.0, 30.0, 1.0);
   blended.yaw_last_measured_deg = 8.0;
   blended.distance_last_measured_m = 30.2;
+  // Not arrived, but not sent sideways on one reading either: T3 holds near the filter's range.
   const Command c = g.step(blended);
-  EXPECT_EQ(g.task(), Task::kT2);
-  EXPECT_GT(c.right, 0.0);  // toward the filter's side of the axis, gently
+  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_EQ(c.right, 0.0);
+  EXPECT_LE(std::abs(c.forward), 0.25 * 1.0);
   blended.yaw_last_measured_deg = 2.0;
   blended.distance_last_measured_m = 33.0;  // the range too
   g.step(blended);
@@ -175,6 +177,10 @@ TEST(Guidance, ArrivalWaitsForTheLatestMeasurementsToAgree) {
   EXPECT_EQ(g.task(), Task::kArrived);
   blended.yaw_last_measured_deg = -7.0;
   g.step(blended);
+  EXPECT_EQ(g.task(), Task::kT3);
+  // The filter itself past the band: T2.
+  blended.yaw_deg = -7.0;
+  EXPECT_LT(g.step(blended).right, 0.0);
   EXPECT_EQ(g.task(), Task::kT2);
 }
 
