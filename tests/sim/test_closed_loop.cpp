@@ -85,7 +85,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
   // Today's level as a guard, only ever raised: 6 of 12 (7 in session 10, when start 5 arrived
   // on a yaw filter's blend of readings of both signs; arrival now waits for the latest reading
-  // to agree). A shortened run (the sanitizers') checks the safety of its flights only.
+  // to agree; 21 of 50 in session 12). A shortened run (the sanitizers') checks the safety of its
+  // flights only.
   if (kRuns == 12) {
     EXPECT_GE(arrived, 6);
   }

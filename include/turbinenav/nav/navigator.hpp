@@ -29,8 +29,9 @@ struct NavigatorParams {
   ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
-  // Where the tower shows one edge, the yaw is read from it on the range of up to this long
-  // before (carried on by the expected motion, its sigma growing as the filter's would).
+  // The filtered range is held this long after the filter loses it (a tower showing one edge),
+  // carried on by the expected motion, its sigma growing as the filter's would: the one-edge
+  // yaw is read on it, and where commands_flown, guidance may align and approach on it.
   double held_range_s = 20.0;
   OneEdgeYawParams one_edge_yaw;
   // Whether the commands move the camera (the autopilot flies them): the distance and yaw
@@ -131,7 +132,8 @@ class Navigator {
   double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;
   // The UAV's expected velocity from the commands given (body frame forward and right, m/s).
   double expected_forward_ = 0.0, expected_right_ = 0.0;
-  // The range the one-edge yaw uses: the filtered one, held on after the filter lost it.
+  // The filtered range, held on after the filter lost it (NaN once held_range_s has passed or
+  // the track was lost).
   double held_range_m_ = NAN, held_range_sigma_m_ = NAN, held_range_since_s_ = NAN;
 };
 
