@@ -2,17 +2,16 @@
 
 #include <cmath>
 
+#include "turbinenav/estimation/other_tower_edge.hpp"
+
 namespace turbinenav {
 
 namespace {
 
-// The tower's edges with the unseen one where the range puts it, parallel to the one seen.
+// The tower's edges with the unseen one where the range puts it.
 TowerEdges with_other_edge(const EdgeLine& edge, int side, double row, double distance_m,
                            const Intrinsics& camera, const TurbineModel& turbine) {
-  const double half = std::asin(0.5 * turbine.tower_top_diameter / distance_m);
-  const double phi_edge = std::atan((edge.x_at(row) - camera.cx) / camera.fx);
-  EdgeLine other = edge;
-  other.a += camera.cx + camera.fx * std::tan(phi_edge + side * 2.0 * half) - edge.x_at(row);
+  const EdgeLine other = other_tower_edge_at(edge, side, row, distance_m, camera, turbine);
   TowerEdges edges;
   edges.left = side > 0 ? edge : other;
   edges.right = side > 0 ? other : edge;

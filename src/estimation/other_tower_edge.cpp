@@ -35,6 +35,15 @@ struct Found {
 
 }  // namespace
 
+EdgeLine other_tower_edge_at(const EdgeLine& edge, int side, double row, double distance_m,
+                             const Intrinsics& camera, const TurbineModel& turbine) {
+  const double half = std::asin(0.5 * turbine.tower_top_diameter / distance_m);
+  const double phi_edge = std::atan((edge.x_at(row) - camera.cx) / camera.fx);
+  EdgeLine other = edge;
+  other.a += camera.cx + camera.fx * std::tan(phi_edge + side * 2.0 * half) - edge.x_at(row);
+  return other;
+}
+
 bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int side, double top_y,
                            cv::Point2f hub, double hub_sigma_px, const RotorShapeYaw shapes[2],
                            double pitch_deg, const Intrinsics& camera, const TurbineModel& turbine,
@@ -70,13 +79,8 @@ bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int
       const double sigma = std::hypot(from_yaw, from_pixels);
       if (!(sigma <= params.max_relative_sigma * dist)) continue;
 
-      // The other edge 2 r across from the one seen, parallel to it.
-      const double phi_axis = phi_edge + s * std::asin(r / dist);
-      const double other_top = camera.cx + fx * std::tan(phi_axis + s * std::asin(r / dist));
-      const double width_px = std::abs(other_top - edge.x_at(top_y));
-      EdgeLine predicted;
-      predicted.b = edge.b;
-      predicted.a = other_top - edge.b * top_y;
+      const EdgeLine predicted = other_tower_edge_at(edge, s, top_y, dist, camera, turbine);
+      const double width_px = std::abs(predicted.x_at(top_y) - edge.x_at(top_y));
       EdgeLine other;
       const double search = std::max(params.min_search_px, 2.0 * width_px * sigma / dist);
       if (!fit_edge_near(smoothed, segment_of(predicted, top_y, bottom), search, edges.y_from,

@@ -59,6 +59,25 @@ TowerEdges truth_edges(const GroundTruth& gt, int height) {
   return edges;
 }
 
+// An easy view's true tower outline and hub: the gap's formulas fed without the image.
+struct TrueGap {
+  SceneSpec spec;
+  GroundTruth truth;
+  TowerEdges edges;
+  cv::Point2f hub;
+  TurbineModel model;
+};
+
+TrueGap true_gap(double distance_m, double yaw_deg) {
+  TrueGap g;
+  g.spec = easy_view(distance_m, yaw_deg);
+  g.truth = compute_ground_truth(g.spec);
+  g.edges = truth_edges(g.truth, g.spec.intrinsics.height);
+  g.hub = cv::Point2f(g.truth.hub_px.x(), g.truth.hub_px.y());
+  g.model = g.spec.turbine.data_sheet();
+  return g;
+}
+
 // A tower whose Hough edges are vertical at columns `left` and `right`, from row `top` down
 // to the bottom of a 270-row frame.
 Tower two_edge_tower(float left, float right, float top) {
@@ -125,14 +144,11 @@ TEST(Estimation, YawFromTheTrueGapAndRangeIsExact) {
   // with the latter, 40 degrees read as 37 at 55 m.
   for (double distance : {30.0, 55.0, 80.0}) {
     for (double yaw : {-45.0, -20.0, 10.0, 40.0}) {
-      const SceneSpec s = easy_view(distance, yaw);
-      const GroundTruth gt = compute_ground_truth(s);
-      const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
-      const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
-      const YawEstimate y = relative_yaw(hub, 0.5, edges, gt.distance_tower_m, 0.5, s.intrinsics,
-                                         s.turbine.data_sheet());
+      const TrueGap g = true_gap(distance, yaw);
+      const YawEstimate y = relative_yaw(g.hub, 0.5, g.edges, g.truth.distance_tower_m, 0.5,
+                                         g.spec.intrinsics, g.model);
       ASSERT_TRUE(y.ok()) << distance << " " << yaw;
-      EXPECT_NEAR(y.yaw_deg, gt.yaw_deg, 0.5) << distance << " " << yaw;
+      EXPECT_NEAR(y.yaw_deg, g.truth.yaw_deg, 0.5) << distance << " " << yaw;
     }
   }
 }
@@ -200,52 +216,49 @@ TEST(Estimation, FarOffTheAxisTheRotorsShapeJoinsTheGap) {
 TEST(Estimation, OneTowerEdgeGivesTheYawOnAKnownRange) {
   for (double distance : {30.0, 55.0, 80.0}) {
     for (double yaw : {-20.0, -6.0, 4.0, 15.0}) {
-      const SceneSpec s = easy_view(distance, yaw);
-      const GroundTruth gt = compute_ground_truth(s);
-      const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
-      const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
-      const TurbineModel model = s.turbine.data_sheet();
-      const double d = gt.distance_tower_m;
+      const TrueGap g = true_gap(distance, yaw);
+      const TowerEdges& edges = g.edges;
+      const cv::Point2f hub = g.hub;
+      const Intrinsics& k = g.spec.intrinsics;
+      const double d = g.truth.distance_tower_m, truth = g.truth.yaw_deg;
       // The range 5 % off, the yaw known to 5 degrees, the side unknown: either edge alone
       // gives the yaw; the range's error costs tan(psi) / d of it per metre, little near the axis.
       for (const EdgeLine* edge : {&edges.left, &edges.right}) {
-        const YawEstimate y = relative_yaw_from_one_edge(
-            hub, 0.5, *edge, 0, 1.05 * d, 3.0, gt.yaw_deg + 4.0, 5.0, s.intrinsics, model);
+        const YawEstimate y = relative_yaw_from_one_edge(hub, 0.5, *edge, 0, 1.05 * d, 3.0,
+                                                         truth + 4.0, 5.0, k, g.model);
         ASSERT_TRUE(y.ok()) << distance << " " << yaw;
         EXPECT_EQ(y.source, YawEstimate::Source::kOneEdge);
-        EXPECT_NEAR(y.yaw_deg, gt.yaw_deg, 0.5 + 0.06 * std::abs(yaw)) << distance << " " << yaw;
+        EXPECT_NEAR(y.yaw_deg, truth, 0.5 + 0.06 * std::abs(yaw)) << distance << " " << yaw;
         EXPECT_GT(y.sigma_deg, 0.0);
       }
       // A known side gives the same; the wrong side's reading is far from any yaw known.
-      const YawEstimate left = relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, d, 1.0,
-                                                          gt.yaw_deg, 5.0, s.intrinsics, model);
+      const YawEstimate left =
+          relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, d, 1.0, truth, 5.0, k, g.model);
       ASSERT_TRUE(left.ok());
-      EXPECT_NEAR(left.yaw_deg, gt.yaw_deg, 1.0);
-      EXPECT_FALSE(relative_yaw_from_one_edge(hub, 0.5, edges.left, -1, d, 1.0, gt.yaw_deg, 5.0,
-                                              s.intrinsics, model)
-                       .ok());
+      EXPECT_NEAR(left.yaw_deg, truth, 1.0);
+      EXPECT_FALSE(
+          relative_yaw_from_one_edge(hub, 0.5, edges.left, -1, d, 1.0, truth, 5.0, k, g.model)
+              .ok());
     }
   }
 }
 
 TEST(Estimation, OneTowerEdgeGivesNoYawWhereTheYawKnownCannotTellItsSide) {
-  const SceneSpec s = easy_view(55.0, 5.0);
-  const GroundTruth gt = compute_ground_truth(s);
-  const TowerEdges edges = truth_edges(gt, s.intrinsics.height);
-  const cv::Point2f hub(gt.hub_px.x(), gt.hub_px.y());
-  const TurbineModel model = s.turbine.data_sheet();
+  const TrueGap g = true_gap(55.0, 5.0);
+  const TowerEdges& edges = g.edges;
+  const cv::Point2f hub = g.hub;
+  const Intrinsics& k = g.spec.intrinsics;
+  const TurbineModel& model = g.model;
   // Known only to 15 degrees, both sides' readings are inside the gate.
-  const YawEstimate vague = relative_yaw_from_one_edge(hub, 0.5, edges.left, 0, 55.0, 1.0, 0.0,
-                                                       15.0, s.intrinsics, model);
+  const YawEstimate vague =
+      relative_yaw_from_one_edge(hub, 0.5, edges.left, 0, 55.0, 1.0, 0.0, 15.0, k, model);
   EXPECT_FALSE(vague.ok());
   EXPECT_EQ(vague.status, YawEstimate::Status::kNoTowerAxis);
   // Without a range, or a yaw known, there is nothing to place the axis with.
   EXPECT_FALSE(
-      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, NAN, 1.0, 5.0, 2.0, s.intrinsics, model)
-          .ok());
+      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, NAN, 1.0, 5.0, 2.0, k, model).ok());
   EXPECT_FALSE(
-      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, 55.0, 1.0, NAN, 2.0, s.intrinsics, model)
-          .ok());
+      relative_yaw_from_one_edge(hub, 0.5, edges.left, +1, 55.0, 1.0, NAN, 2.0, k, model).ok());
 }
 
 TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {

@@ -38,6 +38,12 @@ struct OtherEdgeParams {
   double agree_sigmas = 2.0;        // ranges within this many sigmas are one
 };
 
+// Where the tower's other edge stands at range `distance_m`: 2 asin(r / d) in view angle
+// from `edge` at `row`, to its right when `side` is +1 (`edge` the left one), parallel to it
+// (with its fit's points and residual).
+EdgeLine other_tower_edge_at(const EdgeLine& edge, int side, double row, double distance_m,
+                             const Intrinsics& camera, const TurbineModel& turbine);
+
 // `edges`: exactly one of them fitted; `side` +1 if it is known to be the left
 // edge, -1 the right, 0 unknown. `shapes[0]` and `shapes[1]`: the rotor's shape
 // fitted for psi < 0 and psi > 0 (near the rotor axis it is blind: too blunt
