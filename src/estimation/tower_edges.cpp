@@ -164,6 +164,38 @@ bool robust_line(std::array<Peak, kMaxRows>& peaks, int n, int min_points, EdgeL
   return line.points >= min_points;
 }
 
+// The line through the peaks whose offset, along the Hough edge's slope `b`, is the
+// common one (the median's): a blade's edge crossing the tower's has peaks whose offsets
+// spread away from it. Then the free fit through those.
+bool robust_line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, int min_points,
+                       EdgeLine& line) {
+  if (n < min_points) return false;
+  std::array<double, kMaxRows> offset, spread;
+  for (int i = 0; i < n; ++i)
+    offset[i] = peaks[i].x - b * peaks[i].y;
+  std::copy(offset.begin(), offset.begin() + n, spread.begin());
+  std::nth_element(spread.begin(), spread.begin() + n / 2, spread.begin() + n);
+  const double median = spread[n / 2];
+  for (int i = 0; i < n; ++i)
+    spread[i] = std::abs(offset[i] - median);
+  std::nth_element(spread.begin(), spread.begin() + n / 2, spread.begin() + n);
+  const double limit = std::max(0.5, 3.0 * 1.4826 * spread[n / 2]);
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (std::abs(offset[i] - median) <= limit) peaks[m++] = peaks[i];
+  return robust_line(peaks, m, min_points, line);
+}
+
+// How far the fitted line turns from its Hough edge, and how far it may: a shorter Hough
+// edge's direction is known less well (its end points to about a pixel).
+bool turns_from(const EdgeLine& line, const Segment& hough, const TowerEdgeParams& p) {
+  const double dy = hough.b.y - hough.a.y;
+  if (std::abs(dy) < 1.0) return false;
+  const double hough_b = (hough.b.x - hough.a.x) / dy;
+  const double allowed = deg2rad(p.max_edge_turn_deg) + std::atan(1.5 / std::abs(dy));
+  return std::abs(std::atan(line.b) - std::atan(hough_b)) > allowed;
+}
+
 bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, double width_px,
               double y_from, double y_to, const TowerEdgeParams& p, EdgeLine& line) {
   const double outward_px =
@@ -181,7 +213,15 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, d
     if (std::isfinite(near_x)) near[n_near++] = {static_cast<double>(row), near_x};
   }
   line = EdgeLine{};
-  const bool have_near = robust_line(near, n_near, p.min_points, line);
+  bool have_near = robust_line(near, n_near, p.min_points, line);
+  // Where a blade crosses the edge, the rows it covers find its edge instead and the line
+  // through both leans away from the tower's: the tower's is the run along the Hough edge,
+  // which a blade slanting across does not keep.
+  if (have_near && turns_from(line, hough, p)) {
+    const double dy = hough.b.y - hough.a.y;
+    have_near = robust_line_along(near, n_near, (hough.b.x - hough.a.x) / dy, p.min_points, line) &&
+                !turns_from(line, hough, p);
+  }
   // Where a shaded limb shows its outline on enough rows (against the sky, say) clearly
   // outside the edge found, that edge is the shading ramp: the straight outline through those
   // rows, extrapolated, is the tower's.

@@ -434,6 +434,21 @@ TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
   EXPECT_NEAR(edges.width_at(150.0), 30.0, 0.5);
 }
 
+// A tower edge is held to its Hough edge's direction (HardCases.ADownBladeCrossingATowerEdge):
+// one that leans as its Hough edge does is fitted as it leans.
+TEST(Estimation, ATowerEdgeLeaningAsItsHoughEdgeIsFittedSo) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  const std::vector<cv::Point> outline = {{100, 100}, {130, 100}, {147, 269}, {100, 269}};
+  cv::fillConvexPoly(grey, outline, cv::Scalar(170));
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Tower tower = two_edge_tower(100.f, 130.f, 100.f);
+  tower.right = {{147.f, 269.f}, {130.f, 100.f}};
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.right.b, 0.1, 0.01);
+  EXPECT_NEAR(edges.left.b, 0.0, 0.01);
+}
+
 TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
   // Overcast views with both edges found; each loses the edge on the hub's side (as the
   // detector misses it behind a blade's root or against a like background), and it is looked

@@ -113,3 +113,26 @@ TEST(HardCases, CloseUpWithOneTowerEdgeTheTracksRangeScalesTheSearch) {
   EXPECT_FALSE(d.tower()->two_edges);
   EXPECT_LT(hub_error(d, r.truth), 3.0);
 }
+
+TEST(HardCases, ADownBladeCrossingATowerEdge) {
+  // Closed-loop flight 8 approaching at 53 and 47 m: the blade pointing down crosses the
+  // tower's right edge at a slant. The profiles near that edge find the blade's edge above
+  // the crossing and the tower's below; the line through both leaned 5 degrees and read the
+  // range 10-12 % short (47.8 and 40.9 m).
+  const std::pair<Eigen::Vector3d, double> poses[] = {{{38.266, -36.908, 82.111}, 317.12},
+                                                      {{33.640, -32.357, 82.111}, 317.12}};
+  for (const auto& [position, heading] : poses) {
+    SceneSpec s = random_loop_flights(9)[8].scene;
+    s.pose.position = position;
+    s.pose.heading_deg = heading;
+    s.pose.pitch_deg = s.pose.roll_deg = 0.0;
+    const auto r = render(s);
+    Detector detector;
+    const Detection& d = detector.detect(r.grey, 0.0);
+    ASSERT_TRUE(d.found) << to_string(d.failure);
+    const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), 0.0, 0.0,
+                                           s.intrinsics, s.turbine.data_sheet());
+    ASSERT_TRUE(e.range.ok()) << e.range.reason;
+    EXPECT_NEAR(e.range.distance_m / r.truth.distance_tower_m, 1.0, 0.05);
+  }
+}

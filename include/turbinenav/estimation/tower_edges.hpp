@@ -19,6 +19,7 @@ struct TowerEdgeParams {
   double strip_min_step = 6.0;   // grey levels between the strip it adds and the background
   double ramp_offset_px = 1.5;   // an outline this far beyond the edge found makes it a ramp
   double max_outline_turn_deg = 2.0;  // and it is parallel to that edge within this
+  double max_edge_turn_deg = 2.0;     // from its Hough edge's direction (beyond its own spread)
   double min_gradient = 3.0;          // grey levels per pixel at the peak
   double top_margin_px = 3.0;         // rows below the tower's top left out (the nacelle's shadow)
   int min_points = 8;
