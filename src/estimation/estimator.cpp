@@ -126,12 +126,15 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   FrameEstimate e;
   const Tower* tower = d.tower();
   if (!tower) return e;
-  fit_tower_edges(smoothed, *tower, params.tower_edges, e.tower_edges);
+  EstimatorParams with_taper = params;
+  with_taper.tower_edges.taper = turbine.taper();
+  fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
     blade_orientation(d, roll_deg, params, e);
     if (!e.tower_edges.ok() && e.blade_count == 3)
-      complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, params, e);
+      complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, with_taper,
+                           e);
   }
   e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
   if (e.range.ok() && d.found) {

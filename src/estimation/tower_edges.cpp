@@ -164,16 +164,16 @@ bool robust_line(std::array<Peak, kMaxRows>& peaks, int n, int min_points, EdgeL
   return line.points >= min_points;
 }
 
-// The line through the peaks whose offset, along the Hough edge's slope `b`, is the
-// common one (the median's): a blade's edge crossing the tower's has peaks whose offsets
-// spread away from it. Then the free fit through those.
-bool robust_line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, int min_points,
-                       EdgeLine& line) {
+// The line through the peaks whose offset along the slope `b` is the common one (the
+// median's): where a blade's edge crosses the tower's, its peaks' offsets spread away from
+// it. Then the free fit through those, which must not turn from `b` by more than
+// `tolerance` (rad): peaks that all lean (a blade's edge alone) have no such run.
+bool line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, double tolerance,
+                int min_points, EdgeLine& line) {
   if (n < min_points) return false;
   std::array<double, kMaxRows> offset, spread;
   for (int i = 0; i < n; ++i)
-    offset[i] = peaks[i].x - b * peaks[i].y;
-  std::copy(offset.begin(), offset.begin() + n, spread.begin());
+    spread[i] = offset[i] = peaks[i].x - b * peaks[i].y;
   std::nth_element(spread.begin(), spread.begin() + n / 2, spread.begin() + n);
   const double median = spread[n / 2];
   for (int i = 0; i < n; ++i)
@@ -183,7 +183,8 @@ bool robust_line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, int m
   int m = 0;
   for (int i = 0; i < n; ++i)
     if (std::abs(offset[i] - median) <= limit) peaks[m++] = peaks[i];
-  return robust_line(peaks, m, min_points, line);
+  return robust_line(peaks, m, min_points, line) &&
+         std::abs(std::atan(line.b) - std::atan(b)) <= tolerance;
 }
 
 // How far the fitted line turns from its Hough edge, and how far it may: a shorter Hough
@@ -196,8 +197,10 @@ bool turns_from(const EdgeLine& line, const Segment& hough, const TowerEdgeParam
   return std::abs(std::atan(line.b) - std::atan(hough_b)) > allowed;
 }
 
+// `along_b`: the slope the edge should have (NaN: its Hough edge's).
 bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, double width_px,
-              double y_from, double y_to, const TowerEdgeParams& p, EdgeLine& line) {
+              double y_from, double y_to, const TowerEdgeParams& p, EdgeLine& line,
+              double along_b = NAN) {
   const double outward_px =
       std::isfinite(width_px) ? std::max(p.search_px, p.outward_widths * width_px) : p.search_px;
   std::array<Peak, kMaxRows> near, outline;
@@ -217,10 +220,14 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, d
   // Where a blade crosses the edge, the rows it covers find its edge instead and the line
   // through both leans away from the tower's: the tower's is the run along the Hough edge,
   // which a blade slanting across does not keep.
-  if (have_near && turns_from(line, hough, p)) {
+  if (have_near && std::isfinite(along_b)) {
+    if (std::abs(std::atan(line.b) - std::atan(along_b)) > deg2rad(p.max_edges_apart_deg))
+      have_near =
+          line_along(near, n_near, along_b, deg2rad(p.max_edges_apart_deg), p.min_points, line);
+  } else if (have_near && turns_from(line, hough, p)) {
     const double dy = hough.b.y - hough.a.y;
-    have_near = robust_line_along(near, n_near, (hough.b.x - hough.a.x) / dy, p.min_points, line) &&
-                !turns_from(line, hough, p);
+    have_near = line_along(near, n_near, (hough.b.x - hough.a.x) / dy, deg2rad(p.max_edge_turn_deg),
+                           p.min_points, line);
   }
   // Where a shaded limb shows its outline on enough rows (against the sky, say) clearly
   // outside the edge found, that edge is the shading ramp: the straight outline through those
@@ -302,13 +309,35 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
     }
     return to - from >= params.min_points;
   };
-  double from = y_from, to = y_to;
-  if (rows_of(tower.left_rows, from, to))
-    fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, tower.two_edges ? -1 : 0, width, from, to,
-             params, edges.left);
-  if (tower.two_edges && rows_of(tower.right_rows, from, to))
-    fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, +1, width, from, to, params,
-             edges.right);
+  double left_from = y_from, left_to = y_to, right_from = y_from, right_to = y_to;
+  auto fit_left = [&](double along_b) {
+    return fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, tower.two_edges ? -1 : 0, width,
+                    left_from, left_to, params, edges.left, along_b);
+  };
+  auto fit_right = [&](double along_b) {
+    return fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, +1, width, right_from, right_to,
+                    params, edges.right, along_b);
+  };
+  if (rows_of(tower.left_rows, left_from, left_to)) fit_left(NAN);
+  if (tower.two_edges && rows_of(tower.right_rows, right_from, right_to)) fit_right(NAN);
+  // A vertical cylinder's outlines lean apart by its taper and nothing else. Where the two
+  // fitted do not, one took a blade's edge where the blade crosses it: the one turned farther
+  // from its Hough edge, fitted again parallel to the other.
+  if (edges.ok() && std::abs(std::atan(edges.right.b - edges.left.b - params.taper)) >
+                        deg2rad(params.max_edges_apart_deg)) {
+    auto turn = [](const EdgeLine& line, const Segment& hough) {
+      const double dy = hough.b.y - hough.a.y;
+      return std::abs(dy) < 1.0
+                 ? 0.0
+                 : std::abs(std::atan(line.b) - std::atan((hough.b.x - hough.a.x) / dy));
+    };
+    // Where it has no straight run so, the pair stays as fitted (the range's checks judge it).
+    const TowerEdges as_fitted = edges;
+    const bool refitted = turn(edges.right, tower.right) >= turn(edges.left, tower.left)
+                              ? fit_right(edges.left.b + params.taper)
+                              : fit_left(edges.right.b - params.taper);
+    if (!refitted) edges = as_fitted;
+  }
   return edges.ok();
 }
 

@@ -115,11 +115,13 @@ TEST(HardCases, CloseUpWithOneTowerEdgeTheTracksRangeScalesTheSearch) {
 }
 
 TEST(HardCases, ADownBladeCrossingATowerEdge) {
-  // Closed-loop flight 8 approaching at 53 and 47 m: the blade pointing down crosses the
+  // Closed-loop flight 8 approaching at 61, 53 and 47 m: the blade pointing down crosses the
   // tower's right edge at a slant. The profiles near that edge find the blade's edge above
-  // the crossing and the tower's below; the line through both leaned 5 degrees and read the
-  // range 10-12 % short (47.8 and 40.9 m).
-  const std::pair<Eigen::Vector3d, double> poses[] = {{{38.266, -36.908, 82.111}, 317.12},
+  // the crossing and the tower's below; the line through both leaned 3-5 degrees and read the
+  // range 10-12 % short (54.9, 47.8 and 40.9 m). At 61 m it leans within what its Hough edge's
+  // direction is known to, but not parallel to the tower's other edge.
+  const std::pair<Eigen::Vector3d, double> poses[] = {{{43.662, -42.512, 82.110}, 317.12},
+                                                      {{38.266, -36.908, 82.111}, 317.12},
                                                       {{33.640, -32.357, 82.111}, 317.12}};
   for (const auto& [position, heading] : poses) {
     SceneSpec s = random_loop_flights(9)[8].scene;

@@ -20,8 +20,10 @@ struct TowerEdgeParams {
   double ramp_offset_px = 1.5;   // an outline this far beyond the edge found makes it a ramp
   double max_outline_turn_deg = 2.0;  // and it is parallel to that edge within this
   double max_edge_turn_deg = 2.0;     // from its Hough edge's direction (beyond its own spread)
-  double min_gradient = 3.0;          // grey levels per pixel at the peak
-  double top_margin_px = 3.0;         // rows below the tower's top left out (the nacelle's shadow)
+  double max_edges_apart_deg = 1.0;   // the two edges' directions, beyond the taper's
+  double taper = 0.0;  // the tower's diameter growth per metre down (its edges lean apart so)
+  double min_gradient = 3.0;   // grey levels per pixel at the peak
+  double top_margin_px = 3.0;  // rows below the tower's top left out (the nacelle's shadow)
   int min_points = 8;
   double beyond_pieces_frac =
       0.05;  // profiles reach this far (of the height) past an edge's pieces
