@@ -47,6 +47,7 @@ core_sources = files(
   'sim/closed_loop.cpp',
   'sim/simulated_autopilot.cpp',
   'sim/vehicle.cpp',
+  'tracking/blade_chord_scale.cpp',
   'tracking/camera_turn.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/scalar_filter.cpp',

@@ -22,6 +22,7 @@ unit_tests = {
   'estimation' : 'unit/test_estimation.cpp',
   'rotor-shape' : 'unit/test_rotor_shape.cpp',
   'tracking' : 'unit/test_tracking.cpp',
+  'blade-chord' : 'unit/test_blade_chord.cpp',
   'guidance' : 'unit/test_guidance.cpp',
   'vehicle' : 'unit/test_vehicle.cpp',
   'mavlink' : 'unit/test_mavlink.cpp',

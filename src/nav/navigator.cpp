@@ -16,6 +16,7 @@ Navigator::Navigator(const NavigatorParams& params)
       tracker_(params.tracker),
       distance_(params.distance_filter),
       yaw_(params.yaw_filter),
+      chord_scale_(params.blade_chord),
       guidance_(params.guidance) {}
 
 void Navigator::set_params(const NavigatorParams& params) {
@@ -24,6 +25,7 @@ void Navigator::set_params(const NavigatorParams& params) {
   tracker_.set_params(params.tracker);
   distance_.set_params(params.distance_filter);
   yaw_.set_params(params.yaw_filter);
+  chord_scale_.set_params(params.blade_chord);
   guidance_.set_params(params.guidance);
 }
 
@@ -31,6 +33,7 @@ void Navigator::reset() {
   tracker_.reset();
   distance_.reset();
   yaw_.reset();
+  chord_scale_.reset();
   guidance_.reset();
   estimate_ = FrameEstimate{};
   frame_ = NavFrame{};
@@ -70,6 +73,18 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& wor
   // The gap's model error, as where both edges are seen (combine_yaw).
   y.sigma_deg = std::hypot(y.sigma_deg, params_.estimator.gap_model_sigma_deg);
   estimate_.yaw = y;
+}
+
+void Navigator::range_from_blade_chord(double time_s, const Detection& d,
+                                       const Intrinsics& work_camera) {
+  // What was learned belongs to the turbine tracked.
+  if (!tracker_.valid()) {
+    chord_scale_.reset();
+    return;
+  }
+  if (!tracker_.measured() || !d.tower()) return;
+  estimate_.range = chord_scale_.update(time_s, estimate_.range, d.axes, d.scale_px, work_camera.fx,
+                                        params_.turbine);
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -123,7 +138,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   if (tracker_.measured()) {
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    const double range = distance_.value();
+    const double range = std::isfinite(distance_.value()) ? distance_.value() : held_range_m_;
     if (range > 0.0)
       hint.tower_width_px =
           static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
@@ -142,6 +157,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
+  range_from_blade_chord(time_s, d, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold_range(time_s, dt, distance_rate);

@@ -14,6 +14,7 @@
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/scene/camera.hpp"
+#include "turbinenav/tracking/blade_chord_scale.hpp"
 #include "turbinenav/tracking/hub_tracker.hpp"
 #include "turbinenav/tracking/scalar_filter.hpp"
 #include "turbinenav/vision/detector.hpp"
@@ -33,6 +34,9 @@ struct NavigatorParams {
   // carried on by the expected motion, its sigma growing as the filter's would: the one-edge
   // yaw is read on it, and where commands_flown, guidance may align and approach on it.
   double held_range_s = 20.0;
+  // Where the tower shows one edge, the blades' chord, its metres learned from the tower's
+  // ranges while the track holds, gives the range.
+  BladeChordScaleParams blade_chord;
   OneEdgeYawParams one_edge_yaw;
   // Whether the commands move the camera (the autopilot flies them): the distance and yaw
   // filters then expect the motion they ask for, the UAV reaching a commanded velocity with
@@ -118,11 +122,13 @@ class Navigator {
  private:
   void hold_range(double time_s, double dt, double distance_rate);
   void read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera);
+  void range_from_blade_chord(double time_s, const Detection& d, const Intrinsics& work_camera);
 
   NavigatorParams params_;
   Detector detector_;
   HubTracker tracker_;
   ScalarFilter distance_, yaw_;
+  BladeChordScale chord_scale_;
   Guidance guidance_;
   FrameEstimate estimate_;
   NavFrame frame_;

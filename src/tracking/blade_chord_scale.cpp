@@ -1,0 +1,118 @@
+#include "turbinenav/tracking/blade_chord_scale.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "turbinenav/angles.hpp"
+#include "turbinenav/vision/geometry.hpp"
+
+namespace turbinenav {
+
+namespace {
+
+double axis_angle_deg(const BladeAxis& a) {
+  return wrap_deg(rad2deg(std::atan2(a.direction.x, -a.direction.y)));
+}
+
+}  // namespace
+
+int BladeChordScale::find(double angle_deg) const {
+  for (size_t i = 0; i < blades_.size(); ++i)
+    if (std::isfinite(blades_[i].angle_deg) &&
+        angle_between_deg(blades_[i].angle_deg, angle_deg) <= params_.same_blade_deg)
+      return static_cast<int>(i);
+  return -1;
+}
+
+bool BladeChordScale::readable(const Blade& b) const {
+  const double c = b.chord.value();
+  return b.learned >= params_.min_learned && b.chord.sigma() <= params_.max_sigma_frac * c;
+}
+
+double BladeChordScale::chord_m(double angle_deg) const {
+  const int i = find(angle_deg);
+  return i >= 0 ? blades_[i].chord.value() : NAN;
+}
+
+void BladeChordScale::learn(double time_s, const std::vector<BladeAxis>& axes, double focal_px,
+                            const RangeEstimate& range, const TurbineModel& turbine) {
+  const double depth = range.distance_m - turbine.hub_offset;
+  if (!range.ok() || !(depth > 0.0) || !(focal_px > 0.0)) return;
+  for (const BladeAxis& a : axes) {
+    if (!a.solid || !(a.chord_px > 0.0)) continue;
+    const double angle = axis_angle_deg(a);
+    int i = find(angle);
+    if (i < 0) {
+      const auto free = std::find_if(blades_.begin(), blades_.end(),
+                                     [](const Blade& x) { return !std::isfinite(x.angle_deg); });
+      if (free == blades_.end()) continue;
+      i = static_cast<int>(free - blades_.begin());
+      blades_[i] = Blade{NAN, ScalarFilter(params_.filter), 0};
+    }
+    Blade* b = &blades_[i];
+    b->angle_deg = angle;  // a parked rotor's blade turns only with the camera's roll
+    const double chord_m = a.chord_px * depth / focal_px;
+    // The range's own sigma understates its error (its fit sees only the edges' scatter).
+    const double sigma = chord_m * std::hypot(range.sigma_m / depth, 0.03);
+    b->chord.set_params(params_.filter);
+    if (b->chord.update(time_s, chord_m, sigma)) ++b->learned;
+  }
+}
+
+RangeEstimate BladeChordScale::range(const std::vector<BladeAxis>& axes, double focal_px,
+                                     const TurbineModel& turbine) const {
+  RangeEstimate r;
+  r.reason = "chord-unlearned";
+  if (!(focal_px > 0.0)) return r;
+  double depth[3], sigma[3];
+  int n = 0;
+  for (const BladeAxis& a : axes) {
+    if (n == 3 || !a.solid || !(a.chord_px > 0.0)) continue;
+    const int i = find(axis_angle_deg(a));
+    if (i < 0 || !readable(blades_[i])) continue;
+    const Blade* b = &blades_[i];
+    const double c = b->chord.value();
+    depth[n] = focal_px * c / a.chord_px;
+    sigma[n] = depth[n] * std::hypot(b->chord.sigma() / c, params_.model_sigma_frac);
+    ++n;
+  }
+  if (n < std::max(params_.min_blades, 1)) return r;
+  double w_sum = 0.0, sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    w_sum += 1.0 / (sigma[i] * sigma[i]), sum += depth[i] / (sigma[i] * sigma[i]);
+  const double mean = sum / w_sum;
+  for (int i = 0; i < n; ++i)
+    if (std::abs(depth[i] - mean) > params_.agree_sigmas * sigma[i]) {
+      r.reason = "chords-disagree";
+      return r;
+    }
+  // The blades' chords drift together with the view: their mean is no sharper than one.
+  const double spread = *std::min_element(sigma, sigma + n);
+  r.distance_m = mean + turbine.hub_offset;
+  r.sigma_m = spread;
+  r.width_at_top_px = focal_px * turbine.tower_top_diameter / r.distance_m;
+  r.reason = "blade-chord";
+  return r;
+}
+
+}  // namespace turbinenav
+
+namespace turbinenav {
+
+RangeEstimate BladeChordScale::update(double time_s, const RangeEstimate& tower,
+                                      const std::vector<BladeAxis>& axes, double tower_width_px,
+                                      double focal_px, const TurbineModel& turbine) {
+  const RangeEstimate chords = range(axes, focal_px, turbine);
+  // The chord is measured at stations placed in tower widths from the hub: placed by a width
+  // the range does not give (a guess of the frame's size), it is another part of the blade's.
+  const bool chords_ok = chords.ok() && std::abs(tower_width_px / chords.width_at_top_px - 1.0) <=
+                                            params_.max_scale_mismatch;
+  if (!tower.ok()) return chords_ok ? chords : tower;
+  if (chords_ok && std::abs(tower.distance_m - chords.distance_m) >
+                       params_.agree_sigmas * std::hypot(tower.sigma_m, chords.sigma_m))
+    return chords;
+  learn(time_s, axes, focal_px, tower, turbine);
+  return tower;
+}
+
+}  // namespace turbinenav

@@ -1,0 +1,149 @@
+// The blades' chord as a range where the tower shows one edge: learned from the tower's
+// ranges, read at the rotor's depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "rendered.hpp"
+#include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
+#include "turbinenav/tracking/blade_chord_scale.hpp"
+
+using namespace turbinenav;
+
+namespace {
+
+RangeEstimate tower_range(double distance_m, double sigma_m) {
+  RangeEstimate r;
+  r.distance_m = distance_m;
+  r.sigma_m = sigma_m;
+  r.reason = "ok";
+  return r;
+}
+
+}  // namespace
+
+// Three solid blade axes, pointing up-right, down and up-left, of these chords (pixels).
+std::vector<BladeAxis> blades(double up_right_px, double down_px, double up_left_px) {
+  std::vector<BladeAxis> axes;
+  const double chords[3] = {up_right_px, down_px, up_left_px};
+  for (int i = 0; i < 3; ++i) {
+    BladeAxis a;
+    const double deg = 40.0 + 120.0 * i;
+    a.direction = {std::sin(deg2rad(deg)), -std::cos(deg2rad(deg))};
+    a.solid = std::isfinite(chords[i]);
+    a.chord_px = chords[i];
+    axes.push_back(a);
+  }
+  return axes;
+}
+
+TEST(BladeChord, LearnedFromTheTowerItGivesTheRangeAtTheRotorsDepth) {
+  const TurbineModel turbine;
+  const double f = 415.0;
+  // Each blade's chord seen at the rotor's depth, the hub's offset nearer than the tower; the
+  // one pointing down, seen against the tower, measures wider.
+  auto seen = [&](double d, double down_m = 3.8) {
+    const double depth = d - turbine.hub_offset;
+    return blades(f * 3.1 / depth, f * down_m / depth, f * 3.0 / depth);
+  };
+  BladeChordScale scale;
+  EXPECT_STREQ(scale.range(seen(60.0), f, turbine).reason, "chord-unlearned");
+  double t = 0.0;
+  for (double d = 70.0; d > 50.0; d -= 0.5, t += 0.1) {
+    // One reading in ten a blade's edge paired with the tower's: 30 % short.
+    const bool wrong = static_cast<int>(d * 2) % 10 == 0;
+    scale.learn(t, seen(d), f, tower_range(wrong ? 0.7 * d : d, 0.3), turbine);
+  }
+  EXPECT_NEAR(scale.chord_m(40.0), 3.1, 0.03);
+  EXPECT_NEAR(scale.chord_m(160.0), 3.8, 0.04);
+  EXPECT_NEAR(scale.chord_m(280.0), 3.0, 0.03);
+  // Read at 30 m: a range from the chord as if at the tower's depth would be 4 m short, and
+  // one from the mean chord of whichever blades are solid, as wrong as their mix.
+  for (const auto& axes :
+       {seen(30.0), blades(seen(30.0)[0].chord_px, NAN, seen(30.0)[2].chord_px)}) {
+    const RangeEstimate r = scale.range(axes, f, turbine);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    EXPECT_STREQ(r.reason, "blade-chord");
+    EXPECT_NEAR(r.distance_m, 30.0, 0.3);
+    EXPECT_GT(r.sigma_m, 0.03 * 25.0);  // no sharper than the chord's drift with the view
+    EXPECT_NEAR(r.width_at_top_px, f * turbine.tower_top_diameter / r.distance_m, 1e-9);
+  }
+  // One blade alone is not read; two that disagree are not.
+  EXPECT_STREQ(scale.range(blades(seen(30.0)[0].chord_px, NAN, NAN), f, turbine).reason,
+               "chord-unlearned");
+  EXPECT_STREQ(
+      scale.range(blades(seen(30.0)[0].chord_px, NAN, 1.3 * seen(30.0)[2].chord_px), f, turbine)
+          .reason,
+      "chords-disagree");
+  scale.reset();
+  EXPECT_FALSE(scale.range(seen(30.0), f, turbine).ok());
+}
+
+TEST(BladeChord, ATowerRangeFarFromTheChordsIsNotTakenNorLearned) {
+  const TurbineModel turbine;
+  const double f = 415.0;
+  auto seen = [&](double d) {
+    const double depth = d - turbine.hub_offset;
+    return blades(f * 3.1 / depth, NAN, f * 3.0 / depth);
+  };
+  auto width = [&](double d) { return f * turbine.tower_top_diameter / d; };
+  BladeChordScale scale;
+  double t = 0.0;
+  // Until learned, the tower's range is all there is.
+  RangeEstimate r = scale.update(t, tower_range(60.0, 0.5), seen(60.0), width(60.0), f, turbine);
+  EXPECT_STREQ(r.reason, "ok");
+  for (double d = 60.0; d > 40.0; d -= 0.5, t += 0.1)
+    scale.update(t, tower_range(d, 0.4), seen(d), width(d), f, turbine);
+  // A shading line and a limb read 40 m at 33 m: the chords' range stands, nothing learned.
+  r = scale.update(t, tower_range(40.0, 0.4), seen(33.0), width(33.0), f, turbine);
+  EXPECT_STREQ(r.reason, "blade-chord");
+  EXPECT_NEAR(r.distance_m, 33.0, 0.5);
+  EXPECT_NEAR(scale.chord_m(40.0), 3.1, 0.03);
+  // One within the chords' few % is the tower's.
+  r = scale.update(t, tower_range(33.8, 0.4), seen(33.0), width(33.0), f, turbine);
+  EXPECT_STREQ(r.reason, "ok");
+  EXPECT_EQ(r.distance_m, 33.8);
+  // No tower range: the chords'; but not where the axes' stations were placed by a width far
+  // from the one their range gives (the chord of another part of the blade).
+  EXPECT_STREQ(scale.update(t, RangeEstimate{}, seen(33.0), width(33.0), f, turbine).reason,
+               "blade-chord");
+  EXPECT_FALSE(scale.update(t, RangeEstimate{}, seen(33.0), 0.7 * width(33.0), f, turbine).ok());
+}
+
+TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {
+  // Closed-loop flight 8 approaching from 61 m to 40 m: the blade pointing down hides more
+  // and more of the tower's right edge, and at the end all of it that is in view.
+  const LoopFlight flight = random_loop_flights(9)[8];
+  const Eigen::Vector3d from(43.662, -42.512, 82.110), to(29.301, -26.955, 81.959);
+  const double heading_from = 317.12, heading_to = 313.72;
+  auto run = [&](const NavigatorParams& p, double& truth_m) {
+    Navigator navigator(p);
+    const int frames = 100;
+    for (int i = 0; i <= frames + 10; ++i) {
+      const double s = std::min(1.0, static_cast<double>(i) / frames);
+      SceneSpec spec = flight.scene;
+      spec.pose.position = from + s * (to - from);
+      spec.pose.heading_deg = heading_from + s * (heading_to - heading_from);
+      spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
+      spec.seed = 7 + i;
+      const auto r = test::render(spec);
+      navigator.process(r.grey, 0.1 * i, 0.0, 0.0, spec.intrinsics);
+      truth_m = r.truth.distance_tower_m;
+    }
+    return navigator.estimate().range;
+  };
+  NavigatorParams p;
+  p.turbine = flight.scene.turbine.data_sheet();
+  double truth_m = NAN;
+  const RangeEstimate chord = run(p, truth_m);
+  std::printf("at %.1f m: %s %.1f m\n", truth_m, chord.reason, chord.distance_m);
+  ASSERT_TRUE(chord.ok()) << chord.reason;
+  EXPECT_STREQ(chord.reason, "blade-chord");
+  EXPECT_NEAR(chord.distance_m / truth_m, 1.0, 0.05);
+  // Without the chord the tower alone gives no range there.
+  p.blade_chord.min_learned = 1 << 30;
+  EXPECT_FALSE(run(p, truth_m).ok());
+}
