@@ -187,14 +187,24 @@ bool line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, double toler
          std::abs(std::atan(line.b) - std::atan(b)) <= tolerance;
 }
 
-// How far the fitted line turns from its Hough edge, and how far it may: a shorter Hough
-// edge's direction is known less well (its end points to about a pixel).
-bool turns_from(const EdgeLine& line, const Segment& hough, const TowerEdgeParams& p) {
+// A Hough edge's slope as the lines fitted have it (x per row); NaN for one too short to say.
+double hough_slope(const Segment& hough) {
   const double dy = hough.b.y - hough.a.y;
-  if (std::abs(dy) < 1.0) return false;
-  const double hough_b = (hough.b.x - hough.a.x) / dy;
-  const double allowed = deg2rad(p.max_edge_turn_deg) + std::atan(1.5 / std::abs(dy));
-  return std::abs(std::atan(line.b) - std::atan(hough_b)) > allowed;
+  return std::abs(dy) < 1.0 ? NAN : (hough.b.x - hough.a.x) / dy;
+}
+
+// How far (rad) the fitted line turns from its Hough edge; 0 where that has no direction.
+double turn_from(const EdgeLine& line, const Segment& hough) {
+  const double b = hough_slope(hough);
+  return std::isfinite(b) ? std::abs(std::atan(line.b) - std::atan(b)) : 0.0;
+}
+
+// Whether it turns farther than it may: a shorter Hough edge's direction is known less well
+// (its end points to about a pixel).
+bool turns_from(const EdgeLine& line, const Segment& hough, const TowerEdgeParams& p) {
+  const double allowed =
+      deg2rad(p.max_edge_turn_deg) + std::atan(1.5 / std::abs(hough.b.y - hough.a.y));
+  return turn_from(line, hough) > allowed;
 }
 
 // `along_b`: the slope the edge should have (NaN: its Hough edge's).
@@ -225,8 +235,7 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, d
       have_near =
           line_along(near, n_near, along_b, deg2rad(p.max_edges_apart_deg), p.min_points, line);
   } else if (have_near && turns_from(line, hough, p)) {
-    const double dy = hough.b.y - hough.a.y;
-    have_near = line_along(near, n_near, (hough.b.x - hough.a.x) / dy, deg2rad(p.max_edge_turn_deg),
+    have_near = line_along(near, n_near, hough_slope(hough), deg2rad(p.max_edge_turn_deg),
                            p.min_points, line);
   }
   // Where a shaded limb shows its outline on enough rows (against the sky, say) clearly
@@ -325,15 +334,9 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   // from its Hough edge, fitted again parallel to the other.
   if (edges.ok() && std::abs(std::atan(edges.right.b - edges.left.b - params.taper)) >
                         deg2rad(params.max_edges_apart_deg)) {
-    auto turn = [](const EdgeLine& line, const Segment& hough) {
-      const double dy = hough.b.y - hough.a.y;
-      return std::abs(dy) < 1.0
-                 ? 0.0
-                 : std::abs(std::atan(line.b) - std::atan((hough.b.x - hough.a.x) / dy));
-    };
     // Where it has no straight run so, the pair stays as fitted (the range's checks judge it).
     const TowerEdges as_fitted = edges;
-    const bool refitted = turn(edges.right, tower.right) >= turn(edges.left, tower.left)
+    const bool refitted = turn_from(edges.right, tower.right) >= turn_from(edges.left, tower.left)
                               ? fit_right(edges.left.b + params.taper)
                               : fit_left(edges.right.b - params.taper);
     if (!refitted) edges = as_fitted;
