@@ -17,7 +17,7 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
   double axis_deg[3];
   const int axes = static_cast<int>(std::min<size_t>(d.axes.size(), 3));
   for (int i = 0; i < axes; ++i)
-    axis_deg[i] = wrap_deg(rad2deg(std::atan2(d.axes[i].direction.x, -d.axes[i].direction.y)));
+    axis_deg[i] = axis_angle_deg(d.axes[i]);
   bool all_axes = true;
   if (d.axes.size() >= d.blades.size()) {
     for (int i = 0; i < axes; ++i)

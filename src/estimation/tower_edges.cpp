@@ -164,6 +164,11 @@ bool robust_line(std::array<Peak, kMaxRows>& peaks, int n, int min_points, EdgeL
   return line.points >= min_points;
 }
 
+// The angle (rad) between two lines' directions, given as slopes (x per row).
+double turn_between(double b, double b0) {
+  return std::abs(std::atan(b) - std::atan(b0));
+}
+
 // The line through the peaks whose offset along the slope `b` is the common one (the
 // median's): where a blade's edge crosses the tower's, its peaks' offsets spread away from
 // it. Then the free fit through those, which must not turn from `b` by more than
@@ -183,8 +188,7 @@ bool line_along(std::array<Peak, kMaxRows>& peaks, int n, double b, double toler
   int m = 0;
   for (int i = 0; i < n; ++i)
     if (std::abs(offset[i] - median) <= limit) peaks[m++] = peaks[i];
-  return robust_line(peaks, m, min_points, line) &&
-         std::abs(std::atan(line.b) - std::atan(b)) <= tolerance;
+  return robust_line(peaks, m, min_points, line) && turn_between(line.b, b) <= tolerance;
 }
 
 // A Hough edge's slope as the lines fitted have it (x per row); NaN for one too short to say.
@@ -196,7 +200,7 @@ double hough_slope(const Segment& hough) {
 // How far (rad) the fitted line turns from its Hough edge; 0 where that has no direction.
 double turn_from(const EdgeLine& line, const Segment& hough) {
   const double b = hough_slope(hough);
-  return std::isfinite(b) ? std::abs(std::atan(line.b) - std::atan(b)) : 0.0;
+  return std::isfinite(b) ? turn_between(line.b, b) : 0.0;
 }
 
 // Whether it turns farther than it may: a shorter Hough edge's direction is known less well
@@ -231,7 +235,7 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, d
   // through both leans away from the tower's: the tower's is the run along the Hough edge,
   // which a blade slanting across does not keep.
   if (have_near && std::isfinite(along_b)) {
-    if (std::abs(std::atan(line.b) - std::atan(along_b)) > deg2rad(p.max_edges_apart_deg))
+    if (turn_between(line.b, along_b) > deg2rad(p.max_edges_apart_deg))
       have_near =
           line_along(near, n_near, along_b, deg2rad(p.max_edges_apart_deg), p.min_points, line);
   } else if (have_near && turns_from(line, hough, p)) {

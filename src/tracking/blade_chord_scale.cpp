@@ -3,18 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "turbinenav/angles.hpp"
 #include "turbinenav/vision/geometry.hpp"
 
 namespace turbinenav {
-
-namespace {
-
-double axis_angle_deg(const BladeAxis& a) {
-  return wrap_deg(rad2deg(std::atan2(a.direction.x, -a.direction.y)));
-}
-
-}  // namespace
 
 int BladeChordScale::find(double angle_deg) const {
   for (size_t i = 0; i < blades_.size(); ++i)
@@ -22,6 +13,12 @@ int BladeChordScale::find(double angle_deg) const {
         angle_between_deg(blades_[i].angle_deg, angle_deg) <= params_.same_blade_deg)
       return static_cast<int>(i);
   return -1;
+}
+
+void BladeChordScale::set_params(const BladeChordScaleParams& params) {
+  params_ = params;
+  for (Blade& b : blades_)
+    b.chord.set_params(params.filter);
 }
 
 bool BladeChordScale::readable(const Blade& b) const {
@@ -54,7 +51,6 @@ void BladeChordScale::learn(double time_s, const std::vector<BladeAxis>& axes, d
     const double chord_m = a.chord_px * depth / focal_px;
     // The range's own sigma understates its error (its fit sees only the edges' scatter).
     const double sigma = chord_m * std::hypot(range.sigma_m / depth, 0.03);
-    b->chord.set_params(params_.filter);
     if (b->chord.update(time_s, chord_m, sigma)) ++b->learned;
   }
 }
@@ -94,10 +90,6 @@ RangeEstimate BladeChordScale::range(const std::vector<BladeAxis>& axes, double 
   r.reason = "blade-chord";
   return r;
 }
-
-}  // namespace turbinenav
-
-namespace turbinenav {
 
 RangeEstimate BladeChordScale::update(double time_s, const RangeEstimate& tower,
                                       const std::vector<BladeAxis>& axes, double tower_width_px,

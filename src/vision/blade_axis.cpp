@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 
+#include "turbinenav/angles.hpp"
+#include "turbinenav/vision/geometry.hpp"
+
 namespace turbinenav {
 
 namespace {
@@ -80,6 +83,10 @@ struct Station {
 };
 
 }  // namespace
+
+double axis_angle_deg(const BladeAxis& axis) {
+  return wrap_deg(rad2deg(std::atan2(axis.direction.x, -axis.direction.y)));
+}
 
 bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, double scale_px,
                     const BladeAxisParams& p, BladeAxis& axis) {

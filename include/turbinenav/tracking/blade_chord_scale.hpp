@@ -33,7 +33,7 @@ struct BladeChordScaleParams {
 class BladeChordScale {
  public:
   explicit BladeChordScale(const BladeChordScaleParams& params = {}) : params_(params) {}
-  void set_params(const BladeChordScaleParams& params) { params_ = params; }
+  void set_params(const BladeChordScaleParams& params);
   void reset() { blades_.fill(Blade{}); }
 
   // This frame's range, from the tower's (`tower`, maybe none) and the solid blade axes'

@@ -33,6 +33,9 @@ struct BladeAxis {
   bool solid = false;
 };
 
+// The axis's direction in degrees from up, clockwise, [0, 360), as the blades' angles are.
+double axis_angle_deg(const BladeAxis& axis);
+
 // `smoothed` is the pre-smoothed grey image (CV_8UC1). `angle_deg` is the
 // blade's direction from `hub` (from up, clockwise); `scale_px` the tower width.
 bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, double scale_px,
