@@ -125,7 +125,16 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
                              const TurbineModel& turbine, const EstimatorParams& params) {
   FrameEstimate e;
   const Tower* tower = d.tower();
-  if (!tower) return e;
+  if (!tower) {
+    // The rotor alone (the tower hidden): the hub and the blades, no range, no gap.
+    if (d.found) {
+      e.hub_sigma_px = hub_sigma_px(d, params);
+      blade_orientation(d, roll_deg, params, e);
+      e.range.reason = "no-tower";
+      e.yaw.status = YawEstimate::Status::kNoTowerAxis;
+    }
+    return e;
+  }
   EstimatorParams with_taper = params;
   with_taper.tower_edges.taper = turbine.taper();
   fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);

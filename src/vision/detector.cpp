@@ -91,19 +91,19 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   // Every tower edge is kept out of the blade search, whichever tower wins.
   find_towers(r.lines, edge_detector_.smoothed(), roll_deg, params_.tower, r.towers, excluded_);
   r.times.towers_ms = lap_ms(clock);
-  if (r.towers.empty()) {
-    r.failure = DetectFailure::kNoTower;
-    return r;
-  }
+  if (r.towers.empty()) r.failure = DetectFailure::kNoTower;
 
   const int tries = std::min<int>(params_.max_tower_candidates, static_cast<int>(r.towers.size()));
-  for (int i = 0; i < tries; ++i) {
-    if (try_tower(i, size, roll_deg, hint)) {
-      r.found = true;
-      r.failure = DetectFailure::kNone;
-      break;
-    }
+  for (int i = 0; i < tries && !r.found; ++i)
+    r.found = try_tower(i, size, roll_deg, hint);
+  if (!r.found && params_.rotor_at_track) {
+    // Seen from well off the axis the blade nearest down stands in front of the
+    // tower and hides it: the rotor the track follows is then sought alone.
+    const DetectFailure tower_failure = r.failure;
+    r.found = try_tracked_rotor(size, roll_deg, hint);
+    if (!r.found) r.failure = tower_failure;
   }
+  if (r.found) r.failure = DetectFailure::kNone;
   return r;
 }
 
@@ -174,6 +174,41 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, const Search
   if (find_convergence(r.lines, excluded_, tower, r.scale_px, size.height, params_.convergence,
                        converged))
     r.hub_guess = converged;
+  r.times.towers_ms += lap_ms(clock);
+  return find_rotor(tower, size, roll_deg, hint);
+}
+
+bool Detector::try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint) {
+  Detection& r = result_;
+  if (!std::isfinite(hint.hub.x) || !std::isfinite(hint.hub.y) || !(hint.tower_width_px > 1.f) ||
+      !cv::Rect2f(0.f, 0.f, static_cast<float>(size.width), static_cast<float>(size.height))
+           .contains(hint.hub))
+    return false;
+  // A failed search leaves the last tower tried in the result, as without this search.
+  const int tower_index = r.tower_index;
+  const float scale_px = r.scale_px, search_radius = r.search_radius;
+  const cv::Point2f hub_guess = r.hub_guess;
+  r.tower_index = -1;
+  r.scale_px = hint.tower_width_px;
+  r.hub_guess = hint.hub;
+  // The crossings are gated about the predicted hub, where they would be about the tower's axis.
+  Tower gate;
+  gate.left = gate.right = Segment{hint.hub, hint.hub + cv::Point2f(0.f, 1.f)};
+  gate.top = hint.hub;
+  // Edges taken for a tower may be the blades': none is kept out of this search.
+  excluded_.assign(r.lines.size(), 0);
+  if (find_rotor(gate, size, roll_deg, hint)) return true;
+  r.tower_index = tower_index;
+  r.scale_px = scale_px;
+  r.search_radius = search_radius;
+  r.hub_guess = hub_guess;
+  return false;
+}
+
+bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
+                          const SearchHint& hint) {
+  Detection& r = result_;
+  auto clock = std::chrono::steady_clock::now();
   const BladeParams& bp = params_.blades;
   r.search_radius = std::clamp(static_cast<float>(bp.search_radius_widths) * r.scale_px,
                                static_cast<float>(bp.min_search_radius_frac * size.height),

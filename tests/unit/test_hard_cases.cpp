@@ -138,3 +138,39 @@ TEST(HardCases, ADownBladeCrossingATowerEdge) {
     EXPECT_NEAR(e.range.distance_m / r.truth.distance_tower_m, 1.0, 0.05);
   }
 }
+
+TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
+  // Closed-loop flight 6 at 54 m, 36 and 32 degrees off the axis: the blade pointing down
+  // stands in front of the tower, whose one visible limb is as grey as the ground. No tower
+  // is found; the rotor is, about the hub the track predicts, at the scale its range gives.
+  struct View {
+    double x, y, z, heading;
+  };
+  for (const View v :
+       {View{-44.665, 29.006, 82.350, 128.55}, View{-47.086, 26.242, 82.271, 124.40}}) {
+    SceneSpec s = random_loop_flights(7)[6].scene;
+    s.pose.position = Eigen::Vector3d(v.x, v.y, v.z);
+    s.pose.heading_deg = v.heading;
+    s.pose.pitch_deg = s.pose.roll_deg = 0.0;
+    const auto r = render(s);
+    Detector detector;
+    const Detection& cold = detector.detect(r.grey, 0.0);
+    EXPECT_FALSE(cold.found) << "the tower is hidden: without a track there is nothing to find";
+    SearchHint hint;
+    // A prediction some pixels off, the range's width 5 % off.
+    hint.hub = cv::Point2f(static_cast<float>(r.truth.hub_px.x() + 3.0),
+                           static_cast<float>(r.truth.hub_px.y() - 2.0));
+    hint.tower_width_px = static_cast<float>(1.05 * r.truth.tower_width_at_top_px);
+    const Detection& d = detector.detect(r.grey, 0.0, hint);
+    ASSERT_TRUE(d.found) << to_string(d.failure);
+    EXPECT_EQ(d.tower(), nullptr);
+    EXPECT_LT(hub_error(d, r.truth), 3.0);
+
+    // Predicted where no rotor is (a track gone wrong), nothing is found there.
+    hint.hub = cv::Point2f(static_cast<float>(r.truth.hub_px.x() - 120.0),
+                           static_cast<float>(r.truth.hub_px.y() + 60.0));
+    const Detection& elsewhere = detector.detect(r.grey, 0.0, hint);
+    EXPECT_FALSE(elsewhere.found && hub_error(elsewhere, r.truth) > 5.0)
+        << "a hub at " << elsewhere.hub.x << ", " << elsewhere.hub.y;
+  }
+}

@@ -33,6 +33,10 @@ struct DetectorParams {
   double axes_max_miss_widths = 0.15;
   double axes_min_miss_px = 2.0;
   int max_tower_candidates = 3;  // tried in order until one yields a hub
+  // When no tower yields a hub, the blades are sought about the hub a track predicts, at the
+  // scale its range gives (SearchHint): the tower may be hidden, not the rotor. Never without
+  // a track, which only a tower starts.
+  bool rotor_at_track = true;
   // A three-bladed rotor always has a blade within 60 degrees of up: one of the
   // blades found must be this close (guy wires, cables and braces hang down).
   double max_upper_blade_deg = 80.0;
@@ -91,7 +95,8 @@ struct Detection {
   EdgeThresholds thresholds;
   std::vector<Segment> lines;  // every Hough segment of the frame
   std::vector<Tower> towers;   // candidates, best first
-  int tower_index = -1;        // the candidate the result below belongs to
+  int tower_index = -1;        // the candidate the result below belongs to; -1 with `found`:
+                               // the rotor alone, sought about the track's hub (no tower seen)
   cv::Point2f hub_guess{NAN, NAN};
   float scale_px = NAN;  // tower width at the top used to scale the searches
   float search_radius = NAN;
@@ -140,6 +145,9 @@ class Detector {
   void find_lines_coarse(const cv::Mat& grey);
   void extend_top(Tower& tower, int height);
   bool try_tower(int index, cv::Size size, double roll_deg, const SearchHint& hint);
+  bool try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint);
+  // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
+  bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
 
