@@ -50,6 +50,7 @@ core_sources = files(
   'tracking/blade_chord_scale.cpp',
   'tracking/camera_turn.cpp',
   'tracking/hub_tracker.cpp',
+  'tracking/held_estimate.cpp',
   'tracking/scalar_filter.cpp',
 )
 

@@ -73,8 +73,15 @@ Command Guidance::step(const GuidanceInput& in) {
     cmd.down = clamp_abs(p.climb_gain * below, p.max_vertical);
   } else if (misaligned) {
     task_ = Task::kT2;
-    if (std::isfinite(in.yaw_deg))
+    if (std::isfinite(in.yaw_deg)) {
       cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
+    } else {
+      const double off_by =
+          std::abs(in.held_yaw_deg) - p.held_sigmas * in.held_yaw_sigma_deg - yaw_tol;
+      if (off_by > 0.0)
+        cmd.right =
+            std::copysign(std::min(p.lateral_gain * off_by, p.max_lateral), in.held_yaw_deg);
+    }
   } else if (off_distance || latest_disagree) {
     task_ = Task::kT3;
     if (std::isfinite(distance_error)) {

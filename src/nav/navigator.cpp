@@ -17,7 +17,9 @@ Navigator::Navigator(const NavigatorParams& params)
       distance_(params.distance_filter),
       yaw_(params.yaw_filter),
       chord_scale_(params.blade_chord),
-      guidance_(params.guidance) {}
+      guidance_(params.guidance),
+      held_range_(params.held_range),
+      held_yaw_(params.held_yaw) {}
 
 void Navigator::set_params(const NavigatorParams& params) {
   params_ = params;
@@ -27,6 +29,8 @@ void Navigator::set_params(const NavigatorParams& params) {
   yaw_.set_params(params.yaw_filter);
   chord_scale_.set_params(params.blade_chord);
   guidance_.set_params(params.guidance);
+  held_range_.set_params(params.held_range);
+  held_yaw_.set_params(params.held_yaw);
 }
 
 void Navigator::reset() {
@@ -40,23 +44,15 @@ void Navigator::reset() {
   frames_since_full_search_ = 0;
   last_time_s_ = last_yaw_rate_dps_ = NAN;
   expected_forward_ = expected_right_ = 0.0;
-  held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
+  held_range_.reset();
+  held_yaw_.reset();
 }
 
-void Navigator::hold_range(double time_s, double dt, double distance_rate) {
-  if (!tracker_.valid()) {
-    held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
-  } else if (std::isfinite(distance_.value())) {
-    held_range_m_ = distance_.value();
-    held_range_sigma_m_ = distance_.sigma();
-    held_range_since_s_ = time_s;
-  } else if (time_s - held_range_since_s_ <= params_.held_range_s) {
-    const double q = params_.distance_filter.process_sigma_per_s;
-    held_range_m_ += distance_rate * dt;
-    held_range_sigma_m_ = std::sqrt(held_range_sigma_m_ * held_range_sigma_m_ + q * q * dt);
-  } else {
-    held_range_m_ = held_range_sigma_m_ = held_range_since_s_ = NAN;
-  }
+void Navigator::hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change) {
+  if (tracker_.valid())
+    held.update(time_s, filter.value(), filter.sigma(), change);
+  else
+    held.reset();
 }
 
 void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera) {
@@ -67,12 +63,32 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& wor
   const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
   YawEstimate y = relative_yaw_from_one_edge(
       d.hub, estimate_.hub_sigma_px, edges.left.ok() ? edges.left : edges.right, side,
-      held_range_m_, held_range_sigma_m_, yaw_.value(), yaw_.sigma(), work_camera, params_.turbine,
-      params_.one_edge_yaw);
+      held_range_.value(), held_range_.sigma(), yaw_.value(), yaw_.sigma(), work_camera,
+      params_.turbine, params_.one_edge_yaw);
   if (!y.ok()) return;
   // The gap's model error, as where both edges are seen (combine_yaw).
   y.sigma_deg = std::hypot(y.sigma_deg, params_.estimator.gap_model_sigma_deg);
   estimate_.yaw = y;
+}
+
+void Navigator::read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
+                                          const Intrinsics& work_camera) {
+  const double known = yaw_.value();
+  if (d.tower() || estimate_.blade_count != 3 || !std::isfinite(known) ||
+      std::abs(known) < params_.shape_yaw_min_deg ||
+      std::abs(known) < params_.shape_yaw_min_sigmas * yaw_.sigma())
+    return;
+  const RotorShapeYaw shape =
+      yaw_from_rotor_shape(estimate_.blades_deg, d.hub, roll_deg, pitch_deg, work_camera,
+                           estimate_.blade_sigma_deg, known > 0.0 ? +1 : -1);
+  if (!shape.ok() || shape.sigma_deg > params_.shape_yaw_max_sigma_deg ||
+      shape.rms_deg > params_.shape_yaw_max_rms_sigmas * estimate_.blade_sigma_deg)
+    return;
+  YawEstimate& y = estimate_.yaw;
+  y.yaw_deg = shape.yaw_deg;
+  y.sigma_deg = shape.sigma_deg;
+  y.status = YawEstimate::Status::kOk;
+  y.source = YawEstimate::Source::kRotorShape;
 }
 
 void Navigator::range_from_blade_chord(double time_s, const Detection& d,
@@ -82,7 +98,7 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d,
     chord_scale_.reset();
     return;
   }
-  if (!tracker_.measured() || !d.tower()) return;
+  if (!tracker_.measured()) return;
   estimate_.range = chord_scale_.update(time_s, estimate_.range, d.axes, d.scale_px, work_camera.fx,
                                         params_.turbine);
 }
@@ -127,7 +143,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     // Forward closes on the tower the camera looks at; sideways swings the UAV about it, toward
     // the rotor axis when the guidance moves it by the yaw's sign (T2).
     distance_rate = -expected_forward_;
-    const double range = distance_.value();
+    const double range = held_range_.value();
     if (range > 0.0) relative_yaw_rate = -rad2deg(expected_right_ / range);
   }
   const double dt = time_s > last_time_s_ ? time_s - last_time_s_ : 0.0;
@@ -138,10 +154,12 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   if (tracker_.measured()) {
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    const double range = std::isfinite(distance_.value()) ? distance_.value() : held_range_m_;
+    const double range = held_range_.value();
     if (range > 0.0)
       hint.tower_width_px =
           static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
+    else if (detector_.last().found)
+      hint.tower_width_px = detector_.last().scale_px;
     if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)
       hint.window = search_window(detector_.last(), hint.hub, tracker_.position_sigma_px(),
                                   work->size(), params_.detector.lines, params_.window);
@@ -160,10 +178,14 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   range_from_blade_chord(time_s, d, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
-  hold_range(time_s, dt, distance_rate);
+  hold(held_range_, distance_, time_s, distance_rate * dt);
+
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, work_camera);
+  if (fresh && !estimate_.yaw.ok()) read_yaw_from_rotor_shape(d, roll_deg, pitch_deg, work_camera);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
               std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);
+  // The yaw's rate comes from a range: without one nothing is carried on.
+  hold(held_yaw_, yaw_, time_s, held_range_.ok() ? relative_yaw_rate * dt : NAN);
 
   NavFrame& f = frame_;
   f = NavFrame{};
@@ -201,8 +223,10 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.distance_m = f.distance_m;
   // Recorded video does not move as commanded: there the held range only places the tower.
   if (params_.commands_flown) {
-    in.held_distance_m = held_range_m_;
-    in.held_distance_sigma_m = held_range_sigma_m_;
+    in.held_distance_m = held_range_.value();
+    in.held_distance_sigma_m = held_range_.sigma();
+    in.held_yaw_deg = held_yaw_.value();
+    in.held_yaw_sigma_deg = held_yaw_.sigma();
   }
   in.yaw_deg = f.yaw_deg;
   in.distance_last_measured_m = distance_.last_used();

@@ -94,6 +94,40 @@ TEST(Guidance, ARangeHeldFromBeforeAlignsButApproachesOnlyWhileSurelyFar) {
   EXPECT_EQ(g.task(), Task::kT2);
 }
 
+TEST(Guidance, AYawHeldFromBeforeAlignsOnlyWhileSurelyOffAndNeverArrives) {
+  Guidance g;
+  // The tower hidden behind a blade: the filters have lost range and yaw, both held.
+  GuidanceInput in = seen(0.0, 0.0, NAN, NAN);
+  in.held_distance_m = 55.0;
+  in.held_distance_sigma_m = 3.0;
+  in.held_yaw_deg = 16.0;
+  in.held_yaw_sigma_deg = 2.0;
+  const Command align = g.step(in);
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_GT(align.right, 0.0);
+  // Slower as it nears what its sigma cannot tell from the tolerance (5 deg x 0.7 in T2) ...
+  in.held_yaw_deg = -9.0;
+  const Command nearer = g.step(in);
+  EXPECT_LT(nearer.right, 0.0);
+  EXPECT_GT(nearer.right, align.right * -1.0);
+  // ... and still at 7 deg held within 2 sigmas of it, or with a sigma of 7 deg.
+  in.held_yaw_deg = 7.0;
+  EXPECT_FALSE(g.step(in).translates());
+  in.held_yaw_deg = 16.0;
+  in.held_yaw_sigma_deg = 7.0;
+  EXPECT_FALSE(g.step(in).translates());
+  // A held yaw of 0 shows no alignment: no approach, no arrival.
+  in.held_yaw_deg = 0.0;
+  in.held_yaw_sigma_deg = 0.5;
+  in.held_distance_m = 30.0;
+  EXPECT_FALSE(g.step(in).translates());
+  EXPECT_EQ(g.task(), Task::kT2);
+  // Stale vision moves nothing, held or not.
+  in.held_yaw_deg = 16.0;
+  in.fresh = false;
+  EXPECT_FALSE(g.step(in).translates());
+}
+
 TEST(Guidance, T1HasHysteresisAtTheBoxEdge) {
   Guidance g;
   g.step(seen(5.0, 0.0, 50.0, 0.0));

@@ -6,6 +6,7 @@
 
 #include "turbinenav/scene/camera.hpp"
 #include "turbinenav/tracking/camera_turn.hpp"
+#include "turbinenav/tracking/held_estimate.hpp"
 #include "turbinenav/tracking/hub_tracker.hpp"
 #include "turbinenav/tracking/scalar_filter.hpp"
 
@@ -244,4 +245,41 @@ TEST(HubTracker, FollowsItsCameraTurningBackAndForthWhenToldTheTurn) {
   };
   EXPECT_EQ(rejections(true), 0);
   EXPECT_GT(rejections(false), 5);  // its turns read as the hub's motion
+}
+
+TEST(HeldEstimate, CarriesTheValueByTheMotionItsSigmaGrowingWithTimeAndChange) {
+  HeldEstimate held({20.0, 0.5, 0.25});
+  held.update(0.0, 16.0, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(held.value(), 16.0);
+  EXPECT_DOUBLE_EQ(held.sigma(), 1.0);
+  // The filter lost it: 10 s of sideways motion bring it 1 deg a second nearer 0.
+  double t = 0.0;
+  for (int i = 0; i < 100; ++i)
+    held.update(t += 0.1, NAN, NAN, -0.1);
+  EXPECT_NEAR(held.value(), 6.0, 1e-9);
+  // 1 deg held, 0.5 deg/sqrt(s) over 10 s, 25 % of the 10 deg carried.
+  EXPECT_NEAR(held.sigma(), std::sqrt(1.0 + 0.25 * 10.0 + 2.5 * 2.5), 1e-9);
+  // The filter has it again: taken as it is.
+  held.update(t += 0.1, 5.0, 0.8, -0.1);
+  EXPECT_DOUBLE_EQ(held.value(), 5.0);
+  EXPECT_DOUBLE_EQ(held.sigma(), 0.8);
+}
+
+TEST(HeldEstimate, DroppedWhenTooOldOrWhenTheMotionIsUnknown) {
+  HeldEstimate held({20.0, 0.5, 0.25});
+  held.update(0.0, 16.0, 1.0, 0.0);
+  double t = 0.0;
+  while (t < 19.9)
+    held.update(t += 0.1, NAN, NAN, 0.0);
+  EXPECT_TRUE(held.ok());
+  held.update(t += 0.2, NAN, NAN, 0.0);
+  EXPECT_FALSE(held.ok());
+  EXPECT_TRUE(std::isnan(held.sigma()));
+  // Once dropped it stays dropped until the filter has a value again.
+  held.update(t += 0.1, NAN, NAN, 0.0);
+  EXPECT_FALSE(held.ok());
+  held.update(t += 0.1, 3.0, 1.0, 0.0);
+  ASSERT_TRUE(held.ok());
+  held.update(t += 0.1, NAN, NAN, NAN);
+  EXPECT_FALSE(held.ok());
 }

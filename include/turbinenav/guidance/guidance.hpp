@@ -34,7 +34,8 @@ struct GuidanceParams {
   double climb_gain = 0.4;     // m/s per degree of elevation error
   double lateral_gain = 0.12;  // m/s per degree of relative yaw
   double forward_gain = 0.25;  // m/s per metre of distance error
-  double held_sigmas = 2.0;    // an approach on a held range stops this many of its sigmas short
+  double held_sigmas =
+      2.0;  // an approach or alignment on a held value stops this many sigmas short
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
@@ -51,6 +52,9 @@ struct GuidanceInput {
   // for T1 and T2, and T3 approaches on it only to held_sigmas short of the desired distance.
   double held_distance_m = NAN, held_distance_sigma_m = NAN;
   double yaw_deg = NAN;  // filtered; NaN when unknown
+  // Likewise the yaw held on from before by the expected motion: T2 aligns on it only while
+  // even a yaw held_sigmas nearer 0 is still outside the tolerance, and it never shows alignment.
+  double held_yaw_deg = NAN, held_yaw_sigma_deg = NAN;
   // The latest measurements the filters took (NaN when unknown): arrival needs them to agree.
   double distance_last_measured_m = NAN, yaw_last_measured_deg = NAN;
   int width = 0, height = 0;  // frame size

@@ -15,6 +15,7 @@
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/scene/camera.hpp"
 #include "turbinenav/tracking/blade_chord_scale.hpp"
+#include "turbinenav/tracking/held_estimate.hpp"
 #include "turbinenav/tracking/hub_tracker.hpp"
 #include "turbinenav/tracking/scalar_filter.hpp"
 #include "turbinenav/vision/detector.hpp"
@@ -30,14 +31,24 @@ struct NavigatorParams {
   ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
-  // The filtered range is held this long after the filter loses it (a tower showing one edge),
-  // carried on by the expected motion, its sigma growing as the filter's would: the one-edge
-  // yaw is read on it, and where commands_flown, guidance may align and approach on it.
-  double held_range_s = 20.0;
+  // The filtered range is held on after the filter loses it (a tower showing one edge, or
+  // none), carried on by the expected motion, its sigma growing as the filter's would: the
+  // one-edge yaw is read on it, and where commands_flown, guidance may align and approach on it.
+  HeldEstimateParams held_range{60.0, 1.5, 0.0};
+  // So is the filtered yaw, its sigma growing with the sideways motion carried (its rate comes
+  // from a range): where commands_flown, guidance may align on it, never arrive.
+  HeldEstimateParams held_yaw{20.0, 0.5, 0.25};
   // Where the tower shows one edge, the blades' chord, its metres learned from the tower's
   // ranges while the track holds, gives the range.
   BladeChordScaleParams blade_chord;
   OneEdgeYawParams one_edge_yaw;
+  // Where the rotor is seen without the tower, its shape gives |yaw| and the yaw filter its
+  // sign, only where the filter is this many sigmas and degrees from 0 (the shape cannot
+  // tell +yaw from -yaw, and near 0 it is blind).
+  double shape_yaw_min_sigmas = 4.0;
+  double shape_yaw_min_deg = 8.0;
+  double shape_yaw_max_sigma_deg = 8.0;
+  double shape_yaw_max_rms_sigmas = 2.0;  // the angles' residual, in their sigmas
   // Whether the commands move the camera (the autopilot flies them): the distance and yaw
   // filters then expect the motion they ask for, the UAV reaching a commanded velocity with
   // this time constant, instead of lagging behind it by many seconds. Off for recorded video.
@@ -120,8 +131,11 @@ class Navigator {
   const HubTracker& tracker() const { return tracker_; }
 
  private:
-  void hold_range(double time_s, double dt, double distance_rate);
+  // Carries `filter`'s value on in `held` while the track holds (HeldEstimate).
+  void hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change);
   void read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera);
+  void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
+                                 const Intrinsics& work_camera);
   void range_from_blade_chord(double time_s, const Detection& d, const Intrinsics& work_camera);
 
   NavigatorParams params_;
@@ -138,9 +152,7 @@ class Navigator {
   double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;
   // The UAV's expected velocity from the commands given (body frame forward and right, m/s).
   double expected_forward_ = 0.0, expected_right_ = 0.0;
-  // The filtered range, held on after the filter lost it (NaN once held_range_s has passed or
-  // the track was lost).
-  double held_range_m_ = NAN, held_range_sigma_m_ = NAN, held_range_since_s_ = NAN;
+  HeldEstimate held_range_, held_yaw_;
 };
 
 }  // namespace turbinenav
