@@ -100,9 +100,15 @@ RangeEstimate BladeChordScale::update(double time_s, const RangeEstimate& tower,
   const bool chords_ok = chords.ok() && std::abs(tower_width_px / chords.width_at_top_px - 1.0) <=
                                             params_.max_scale_mismatch;
   if (!tower.ok()) return chords_ok ? chords : tower;
-  if (chords_ok && std::abs(tower.distance_m - chords.distance_m) >
-                       params_.agree_sigmas * std::hypot(tower.sigma_m, chords.sigma_m))
-    return chords;
+  if (chords.ok() && std::abs(tower.distance_m - chords.distance_m) >
+                         params_.agree_sigmas * std::hypot(tower.sigma_m, chords.sigma_m)) {
+    if (chords_ok) return chords;
+    // The stations were placed by the tower's own width, as far from the chords' as its range:
+    // one of the two is wrong, and which one neither can tell. Nothing is measured or learned.
+    RangeEstimate none;
+    none.reason = "tower-chords-disagree";
+    return none;
+  }
   learn(time_s, axes, focal_px, tower, turbine);
   return tower;
 }

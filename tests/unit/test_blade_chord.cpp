@@ -111,6 +111,14 @@ TEST(BladeChord, ATowerRangeFarFromTheChordsIsNotTakenNorLearned) {
   EXPECT_STREQ(scale.update(t, RangeEstimate{}, seen(33.0), width(33.0), f, turbine).reason,
                "blade-chord");
   EXPECT_FALSE(scale.update(t, RangeEstimate{}, seen(33.0), 0.7 * width(33.0), f, turbine).ok());
+  // A pair of edges 27 % too narrow read 45 m at 33 m, and the stations were placed by its
+  // width: neither that range nor the chords' measured there stands, and nothing is learned.
+  for (int i = 0; i < 30; ++i, t += 0.1) {
+    r = scale.update(t, tower_range(45.0, 0.4), seen(33.0), width(45.0), f, turbine);
+    EXPECT_FALSE(r.ok());
+    EXPECT_STREQ(r.reason, "tower-chords-disagree");
+  }
+  EXPECT_NEAR(scale.chord_m(40.0), 3.1, 0.03);
 }
 
 TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {

@@ -40,7 +40,9 @@ class BladeChordScale {
   // chords: the tower's where the chords cannot say or agree (each solid axis's chord is then
   // learned from it); the chords' where the tower gives none, or one far from theirs (one
   // wrong pair of edges: a shading line and a limb, a blade's edge). `tower_width_px`: the
-  // width the detection placed the axes' stations by, which must fit the chords' range.
+  // width the detection placed the axes' stations by, which must fit the chords' range; where
+  // it does not and the tower's range is far from the chords', neither is taken (reason
+  // "tower-chords-disagree").
   RangeEstimate update(double time_s, const RangeEstimate& tower,
                        const std::vector<BladeAxis>& axes, double tower_width_px, double focal_px,
                        const TurbineModel& turbine);
