@@ -18,6 +18,22 @@ const char* YawEstimate::reason() const {
   return "?";
 }
 
+const char* YawEstimate::source_name() const {
+  switch (source) {
+    case Source::kNone:
+      return "none";
+    case Source::kGap:
+      return "gap";
+    case Source::kRotorShape:
+      return "rotor-shape";
+    case Source::kBoth:
+      return "both";
+    case Source::kOneEdge:
+      return "one-edge";
+  }
+  return "?";
+}
+
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,
                          const TurbineModel& turbine) {

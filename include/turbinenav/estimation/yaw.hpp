@@ -32,6 +32,7 @@ struct YawEstimate {
   // tower edge on a range known before (one_edge_yaw.hpp).
   enum class Source { kNone, kGap, kRotorShape, kBoth, kOneEdge };
   Source source = Source::kNone;
+  const char* source_name() const;  // "none", "gap", "rotor-shape", "both", "one-edge"
   bool ok() const { return std::isfinite(yaw_deg); }
 };
 

@@ -42,10 +42,11 @@ struct LoopSample {
   double distance_m, true_distance_m;  // filtered
   double yaw_deg, true_yaw_deg;
   Command command;
-  // This frame's own measurements, before the filters (NaN when not measured), and why the
-  // range was not.
+  // This frame's own measurements, before the filters (NaN when not measured), why the range
+  // was not, and what measured the yaw.
   double distance_measured_m, yaw_measured_deg;
   const char* range_reason;
+  const char* yaw_source;
 };
 
 struct LoopResult {
