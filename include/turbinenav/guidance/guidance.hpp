@@ -34,8 +34,7 @@ struct GuidanceParams {
   double climb_gain = 0.4;     // m/s per degree of elevation error
   double lateral_gain = 0.12;  // m/s per degree of relative yaw
   double forward_gain = 0.25;  // m/s per metre of distance error
-  double held_sigmas =
-      2.0;  // an approach or alignment on a held value stops this many sigmas short
+  double held_sigmas = 2.0;    // approach and alignment on a held value stop this many sigmas short
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s

@@ -34,7 +34,7 @@ struct NavigatorParams {
   // The filtered range is held on after the filter loses it (a tower showing one edge, or
   // none), carried on by the expected motion, its sigma growing as the filter's would: the
   // one-edge yaw is read on it, and where commands_flown, guidance may align and approach on it.
-  HeldEstimateParams held_range{60.0, 1.5, 0.0};
+  HeldEstimateParams held_range{60.0, distance_filter.process_sigma_per_s, 0.0};
   // So is the filtered yaw, its sigma growing with the sideways motion carried (its rate comes
   // from a range): where commands_flown, guidance may align on it, never arrive.
   HeldEstimateParams held_yaw{20.0, 0.5, 0.25};

@@ -20,7 +20,10 @@ class HeldEstimate {
   explicit HeldEstimate(const HeldEstimateParams& params = {}) : params_(params) {}
 
   void set_params(const HeldEstimateParams& params) { params_ = params; }
-  void reset() { value_ = sigma_ = held_sigma_ = since_s_ = NAN; }
+  void reset() {
+    value_ = sigma_ = held_sigma_ = since_s_ = NAN;
+    moved_ = 0.0;
+  }
   // `filtered`, `filtered_sigma`: the filter's now (NaN when it has none); `change`: what the
   // expected motion changed the value by since the last update (NaN when unknown: nothing can
   // then be carried on).
