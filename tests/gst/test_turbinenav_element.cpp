@@ -217,18 +217,21 @@ TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFix
   const Rendered r = render(spec);
   Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
   g_object_set(harness.element(), "roll", 15.0, nullptr);
-  GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, 0);
-  EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
-  gst_buffer_unref(out);
+  // The roll is the tower search's: whether the tower was found, not only the hub (the rotor a
+  // track follows is also sought without its tower).
+  auto tower_found = [&](GstClockTime pts) {
+    GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, pts);
+    const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+    const bool found = (m->flags & GST_TURBINE_NAV_FLAG_DETECTED) && std::isfinite(m->tower_top_x);
+    gst_buffer_unref(out);
+    return found;
+  };
+  EXPECT_TRUE(tower_found(0));
   // The vehicle rolled -15 on a fixed mount of +15: level camera, wrong for this frame.
   gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0, NAN));
-  out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, kFrame);
-  EXPECT_FALSE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
-  gst_buffer_unref(out);
+  EXPECT_FALSE(tower_found(kFrame));
   g_object_set(harness.element(), "gimbal", TRUE, nullptr);
-  out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, 2 * kFrame);
-  EXPECT_TRUE(gst_buffer_get_turbine_nav_meta(out)->flags & GST_TURBINE_NAV_FLAG_DETECTED);
-  gst_buffer_unref(out);
+  EXPECT_TRUE(tower_found(2 * kFrame));
 }
 
 // The gyro's yaw rate in the attitude event reaches the track, on a gimbal too (it levels
