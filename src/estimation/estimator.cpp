@@ -75,16 +75,10 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
   // Alone, or against the gap, only a sharp shape is taken.
   const bool sharp = shape.sigma_deg <= params.rotor_shape_max_sigma_deg;
   YawEstimate y = gap;
-  auto take_shape = [&] {
-    y.yaw_deg = shape.yaw_deg;
-    y.sigma_deg = shape.sigma_deg;
-    y.status = YawEstimate::Status::kOk;
-    y.source = YawEstimate::Source::kRotorShape;
-  };
   // A gap outside asin's domain says the tower, the hub or the range is wrong:
   // no yaw then. Only a gap without a range leaves the shape alone to speak.
   if (!gap.ok()) {
-    if (sharp && gap.status == YawEstimate::Status::kNoDistance) take_shape();
+    if (sharp && gap.status == YawEstimate::Status::kNoDistance) y.take(shape);
     return y;
   }
   const double range_part =
@@ -92,7 +86,7 @@ YawEstimate combine_yaw(const YawEstimate& gap, const RotorShapeYaw& shape, doub
   const double gap_sigma =
       std::hypot(gap.sigma_deg, std::hypot(params.gap_model_sigma_deg, range_part));
   if (std::abs(gap.yaw_deg - shape.yaw_deg) > 3.0 * std::hypot(gap_sigma, shape.sigma_deg)) {
-    if (sharp && shape.rms_deg <= blade_sigma_deg) take_shape();
+    if (sharp && shape.rms_deg <= blade_sigma_deg) y.take(shape);
     return y;
   }
   const double w_gap = 1.0 / (gap_sigma * gap_sigma);

@@ -34,6 +34,13 @@ const char* YawEstimate::source_name() const {
   return "?";
 }
 
+void YawEstimate::take(const RotorShapeYaw& shape) {
+  yaw_deg = shape.yaw_deg;
+  sigma_deg = shape.sigma_deg;
+  status = Status::kOk;
+  source = Source::kRotorShape;
+}
+
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,
                          const TurbineModel& turbine) {

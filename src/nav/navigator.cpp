@@ -84,11 +84,7 @@ void Navigator::read_yaw_from_rotor_shape(const Detection& d, double roll_deg, d
   if (!shape.ok() || shape.sigma_deg > params_.shape_yaw_max_sigma_deg ||
       shape.rms_deg > params_.shape_yaw_max_rms_sigmas * estimate_.blade_sigma_deg)
     return;
-  YawEstimate& y = estimate_.yaw;
-  y.yaw_deg = shape.yaw_deg;
-  y.sigma_deg = shape.sigma_deg;
-  y.status = YawEstimate::Status::kOk;
-  y.source = YawEstimate::Source::kRotorShape;
+  estimate_.yaw.take(shape);
 }
 
 void Navigator::range_from_blade_chord(double time_s, const Detection& d,

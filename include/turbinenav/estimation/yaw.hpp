@@ -14,6 +14,7 @@
 
 #include <opencv2/core/types.hpp>
 
+#include "turbinenav/estimation/rotor_shape_yaw.hpp"
 #include "turbinenav/estimation/tower_edges.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/scene/camera.hpp"
@@ -33,6 +34,8 @@ struct YawEstimate {
   enum class Source { kNone, kGap, kRotorShape, kBoth, kOneEdge };
   Source source = Source::kNone;
   const char* source_name() const;  // "none", "gap", "rotor-shape", "both", "one-edge"
+  // The rotor's shape measures the yaw instead (delta_px, the gap's, is kept).
+  void take(const RotorShapeYaw& shape);
   bool ok() const { return std::isfinite(yaw_deg); }
 };
 
