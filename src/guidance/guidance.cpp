@@ -66,6 +66,8 @@ Command Guidance::step(const GuidanceInput& in) {
   const bool latest_disagree =
       std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave ||
       std::abs(in.distance_last_measured_m - p.desired_distance_m) > p.distance_tolerance_m * leave;
+  const bool unconfirmed = in.distance_measurements < p.min_arrival_measurements ||
+                           in.yaw_measurements < p.min_arrival_measurements;
 
   if (outside) {
     task_ = Task::kT1;
@@ -82,7 +84,7 @@ Command Guidance::step(const GuidanceInput& in) {
         cmd.right =
             std::copysign(std::min(p.lateral_gain * off_by, p.max_lateral), in.held_yaw_deg);
     }
-  } else if (off_distance || latest_disagree) {
+  } else if (off_distance || latest_disagree || unconfirmed) {
     task_ = Task::kT3;
     if (std::isfinite(distance_error)) {
       cmd.forward = clamp_abs(p.forward_gain * distance_error, p.max_forward);

@@ -151,10 +151,13 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
     const double range = held_range_.value();
-    if (range > 0.0)
+    if (range > 0.0) {
       hint.tower_width_px =
           static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
-    else if (detector_.last().found)
+      const double near = range - 3.0 * held_range_.sigma();
+      hint.tower_width_ratio = static_cast<float>(
+          near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : INFINITY);
+    } else if (detector_.last().found)
       hint.tower_width_px = detector_.last().scale_px;
     if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)
       hint.window = search_window(detector_.last(), hint.hub, tracker_.position_sigma_px(),
@@ -227,6 +230,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.yaw_deg = f.yaw_deg;
   in.distance_last_measured_m = distance_.last_used();
   in.yaw_last_measured_deg = yaw_.last_used();
+  in.distance_measurements = distance_.measurements();
+  in.yaw_measurements = yaw_.measurements();
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;

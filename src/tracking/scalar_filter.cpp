@@ -9,6 +9,7 @@ void ScalarFilter::restart(double time_s, double z, double sigma) {
   variance_ = sigma * sigma;
   time_s_ = last_measurement_s_ = time_s;
   net_rejections_ = rejected_count_ = 0;
+  measurements_ = 1;
   initialised_ = true;
 }
 
@@ -52,6 +53,7 @@ bool ScalarFilter::update(double time_s, double z, double sigma, double rate) {
   last_used_ = z;
   variance_ *= 1.0 - gain;
   last_measurement_s_ = time_s;
+  ++measurements_;
   if (net_rejections_ > 0) --net_rejections_;
   return true;
 }

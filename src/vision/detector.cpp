@@ -93,9 +93,10 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.times.towers_ms = lap_ms(clock);
   if (r.towers.empty()) r.failure = DetectFailure::kNoTower;
 
+  order_towers(hint);
   const int tries = std::min<int>(params_.max_tower_candidates, static_cast<int>(r.towers.size()));
   for (int i = 0; i < tries && !r.found; ++i)
-    r.found = try_tower(i, size, roll_deg, hint);
+    r.found = try_tower(tower_order_[i], size, roll_deg, hint);
   if (!r.found && params_.rotor_at_track) {
     // Seen from well off the axis the blade nearest down stands in front of the
     // tower and hides it: the rotor the track follows is then sought alone.
@@ -105,6 +106,21 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   }
   if (r.found) r.failure = DetectFailure::kNone;
   return r;
+}
+
+void Detector::order_towers(const SearchHint& hint) {
+  const std::vector<Tower>& towers = result_.towers;
+  tower_order_.resize(towers.size());
+  for (size_t i = 0; i < towers.size(); ++i)
+    tower_order_[i] = static_cast<int>(i);
+  const float expected = hint.tower_width_px, ratio = hint.tower_width_ratio;
+  if (!(expected > 1.f) || !(ratio > 1.f)) return;
+  std::stable_partition(tower_order_.begin(), tower_order_.end(), [&](int i) {
+    const Tower& t = towers[static_cast<size_t>(i)];
+    if (!t.two_edges || !(t.width_at_top_px > 0.f)) return true;
+    const float r = t.width_at_top_px / expected;
+    return r <= ratio && r * ratio >= 1.f;
+  });
 }
 
 void Detector::find_lines_coarse(const cv::Mat& grey) {

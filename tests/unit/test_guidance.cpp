@@ -22,6 +22,9 @@ GuidanceInput seen(double dx_deg, double dy_deg, double distance, double yaw) {
   in.hub_y = 135.0 + kFocal * std::tan(dy_deg * M_PI / 180.0);
   in.distance_m = distance;
   in.yaw_deg = yaw;
+  // Filters that have held their level over many frames.
+  in.distance_measurements = std::isfinite(distance) ? 20 : 0;
+  in.yaw_measurements = std::isfinite(yaw) ? 20 : 0;
   return in;
 }
 
@@ -216,6 +219,29 @@ TEST(Guidance, ArrivalWaitsForTheLatestMeasurementsToAgree) {
   blended.yaw_deg = -7.0;
   EXPECT_LT(g.step(blended).right, 0.0);
   EXPECT_EQ(g.task(), Task::kT2);
+}
+
+// Closed-loop flight 13 at 46 m: the tower's limb and the edge of the blade in front of it,
+// one frame, read 30.1 m, and the filter started on it showed the desired distance.
+TEST(Guidance, ArrivalWaitsForTheRangeAndYawToRestOnSeveralMeasurements) {
+  Guidance g;
+  GuidanceInput in = seen(0.0, 0.0, 30.1, 1.0);
+  in.distance_measurements = 1;
+  const Command c = g.step(in);
+  EXPECT_EQ(g.task(), Task::kT3);
+  // On the desired distance already: T3 holds near it.
+  EXPECT_EQ(c.right, 0.0);
+  EXPECT_LE(std::abs(c.forward), 0.25 * 0.1 + 1e-9);
+  in.distance_measurements = 2;
+  g.step(in);
+  EXPECT_EQ(g.task(), Task::kT3);
+  in.distance_measurements = 3;
+  in.yaw_measurements = 2;  // the yaw too
+  g.step(in);
+  EXPECT_EQ(g.task(), Task::kT3);
+  in.yaw_measurements = 3;
+  g.step(in);
+  EXPECT_EQ(g.task(), Task::kArrived);
 }
 
 TEST(Guidance, FallsBackToAHigherTaskTheMomentItsConditionBreaks) {

@@ -148,6 +148,24 @@ TEST(ScalarFilter, KnowsTheLatestMeasurementItTook) {
   EXPECT_TRUE(std::isnan(f.last_used()));
 }
 
+TEST(ScalarFilter, CountsTheMeasurementsItsLevelRestsOn) {
+  ScalarFilterParams p;
+  p.max_rejections = 2;
+  ScalarFilter f(p);
+  EXPECT_EQ(f.measurements(), 0);
+  f.update(0.0, 30.0, 0.5);
+  f.update(0.1, 30.2, 0.5);
+  f.update(0.2, 29.9, 0.5);
+  EXPECT_EQ(f.measurements(), 3);
+  f.update(0.3, 50.0, 0.5);  // rejected: not counted
+  EXPECT_EQ(f.measurements(), 3);
+  f.update(0.4, 50.1, 0.5);  // a new level: it rests on one measurement again
+  EXPECT_NEAR(f.value(), 50.0, 0.2);
+  EXPECT_EQ(f.measurements(), 1);
+  f.update(10.0, NAN, 0.5);  // lost after the gap
+  EXPECT_EQ(f.measurements(), 0);
+}
+
 // Closing at 2 m/s, the range measured twice a second to 0.3 m: told the rate, the filter keeps
 // up; not told, it falls behind by twice as much, and where wrong readings come in between
 // (closed-loop start 49) the lag grows until it rejects the truth: that start flew 6 m past

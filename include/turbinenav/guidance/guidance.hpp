@@ -35,6 +35,7 @@ struct GuidanceParams {
   double lateral_gain = 0.12;  // m/s per degree of relative yaw
   double forward_gain = 0.25;  // m/s per metre of distance error
   double held_sigmas = 2.0;    // approach and alignment on a held value stop this many sigmas short
+  int min_arrival_measurements = 3;  // arrival needs range and yaw filters resting on this many
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
@@ -56,6 +57,9 @@ struct GuidanceInput {
   double held_yaw_deg = NAN, held_yaw_sigma_deg = NAN;
   // The latest measurements the filters took (NaN when unknown): arrival needs them to agree.
   double distance_last_measured_m = NAN, yaw_last_measured_deg = NAN;
+  // How many measurements the filtered values rest on: one frame's range or yaw may be a wrong
+  // pair of edges that happens to read the desired distance, never enough to arrive on.
+  int distance_measurements = 0, yaw_measurements = 0;
   int width = 0, height = 0;  // frame size
   double focal_px = 0.0;
 };

@@ -35,6 +35,11 @@ struct NavigatorParams {
   // none), carried on by the expected motion, its sigma growing as the filter's would: the
   // one-edge yaw is read on it, and where commands_flown, guidance may align and approach on it.
   HeldEstimateParams held_range{60.0, distance_filter.process_sigma_per_s, 0.0};
+  // The held range puts the tower's width in the search hint: a pair of edges wider or narrower
+  // than that by more than this ratio, or than 3 of the range's sigmas make it, is tried after
+  // the other candidates (the tower's limb and a blade's edge in front of it, 2.4 times as wide,
+  // read the range 26 m at 63 m).
+  double tower_width_ratio = 1.5;
   // So is the filtered yaw, its sigma growing with the sideways motion carried (its rate comes
   // from a range): where commands_flown, guidance may align on it, never arrive.
   HeldEstimateParams held_yaw{20.0, 0.5, 0.25};

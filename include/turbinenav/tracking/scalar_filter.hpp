@@ -37,6 +37,8 @@ class ScalarFilter {
   // The latest measurement it took (NaN when value() is): while it moves to a new level the
   // value lags, or sits between the old level and the new.
   double last_used() const { return initialised_ ? last_used_ : NAN; }
+  // Measurements the value rests on: taken since it last started (0 when value() is NaN).
+  int measurements() const { return initialised_ ? measurements_ : 0; }
 
  private:
   void restart(double time_s, double z, double sigma);
@@ -48,6 +50,7 @@ class ScalarFilter {
   double last_used_ = NAN;
   bool last_rejected_ = false;
   int net_rejections_ = 0;
+  int measurements_ = 0;
   std::array<double, 32> rejected_{};  // the latest rejected measurements, a ring
   std::array<double, 32> rejected_sigma_{};
   int rejected_count_ = 0;

@@ -124,6 +124,10 @@ struct SearchHint {
   // when only one of its edges is seen (a blade in front, or a limb as grey as the ground),
   // instead of a fixed fraction of the frame that close up is far too small.
   float tower_width_px = NAN;
+  // How far from tower_width_px the track's range may put the tower's width (a ratio above 1;
+  // NaN: not known). A pair of edges farther off is more likely a limb and the edge of a blade
+  // in front of the tower than the tower: it is tried after the other candidates.
+  float tower_width_ratio = NAN;
 };
 
 class Detector {
@@ -144,6 +148,8 @@ class Detector {
  private:
   void find_lines_coarse(const cv::Mat& grey);
   void extend_top(Tower& tower, int height);
+  // Candidates in the order they are tried: by rank, those the hint's width rules out last.
+  void order_towers(const SearchHint& hint);
   bool try_tower(int index, cv::Size size, double roll_deg, const SearchHint& hint);
   bool try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint);
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
@@ -162,6 +168,7 @@ class Detector {
   Detection result_;
   std::vector<char> excluded_;
   std::vector<int> selected_;
+  std::vector<int> tower_order_;
   std::vector<Blade> groups_;
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
