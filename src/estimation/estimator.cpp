@@ -131,22 +131,30 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   }
   EstimatorParams with_taper = params;
   with_taper.tower_edges.taper = turbine.taper();
-  fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);
+  // The tower meets the nacelle below the hub; edges followed up past that are the nacelle's,
+  // the hub's or a blade's, and neither the fit nor the measuring row may start there.
+  Tower measured = *tower;
+  if (d.found)
+    measured.top.y =
+        std::max(measured.top.y,
+                 d.hub.y + static_cast<float>(params.tower_top_below_hub_widths * d.scale_px));
+  fit_tower_edges(smoothed, measured, with_taper.tower_edges, e.tower_edges);
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
     blade_orientation(d, roll_deg, params, e);
     if (!e.tower_edges.ok() && e.blade_count == 3)
-      complete_tower_edges(d, smoothed, *tower, roll_deg, pitch_deg, camera, turbine, with_taper,
+      complete_tower_edges(d, smoothed, measured, roll_deg, pitch_deg, camera, turbine, with_taper,
                            e);
   }
-  e.range = range_from_tower(e.tower_edges, tower->top.y, pitch_deg, camera, turbine);
+  e.range = range_from_tower(e.tower_edges, measured.top.y, pitch_deg, camera, turbine);
   if (e.range.ok() && d.found) {
     const double chord = widest_solid_chord_px(d);
     const char* wrong = nullptr;
     if (chord > params.max_chord_to_tower * e.range.width_at_top_px)
       wrong = "narrower-than-blades";
-    else if (chord > 0.0 && chord < params.min_chord_to_tower * e.range.width_at_top_px &&
-             std::abs(e.range.taper_excess) > params.max_taper_excess)
+    else if ((chord > 0.0 && chord < params.min_chord_to_tower * e.range.width_at_top_px &&
+              std::abs(e.range.taper_excess) > params.max_taper_excess) ||
+             std::abs(e.range.taper_excess) > params.max_taper_excess_any_chord)
       wrong = "blade-edge-in-pair";
     if (wrong) {
       e.range = RangeEstimate{};

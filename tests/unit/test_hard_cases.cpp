@@ -174,3 +174,109 @@ TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
         << "a hub at " << elsewhere.hub.x << ", " << elsewhere.hub.y;
   }
 }
+
+TEST(HardCases, ALimbAndABladeEdgeMuchWiderThanTheTrackedRangeSaysAreNotTheTower) {
+  // Closed-loop flight 45 at 63 m, 15 degrees off the axis: the blade pointing down stands in
+  // front of the tower's right half. Its right edge and the tower's left limb make a pair of
+  // edges 41 px wide where the tower is 17; the blades measured at that scale look as wide, and
+  // the range read 26.5 m. Often enough, over 20 s, for the distance filter to take it.
+  SceneSpec s = random_loop_flights(46)[45].scene;
+  s.pose.position = Eigen::Vector3d(-33.5111, -53.4923, 80.8189);
+  s.pose.heading_deg = 31.2596;
+  s.pose.pitch_deg = -0.7247;
+  s.pose.roll_deg = 0.1156;
+  s.seed = 104503536;
+  const auto r = render(s);
+  SearchHint hint;
+  hint.window = cv::Rect(160, 24, 196, 246);
+  hint.hub = cv::Point2f(static_cast<float>(r.truth.hub_px.x() + 2.0),
+                         static_cast<float>(r.truth.hub_px.y() + 1.0));
+  hint.tower_width_px = static_cast<float>(1.05 * r.truth.tower_width_at_top_px);
+  Detector detector;
+  const TurbineModel model = s.turbine.data_sheet();
+  auto range_read = [&](const Detection& d) {
+    const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
+                                           s.pose.pitch_deg, s.intrinsics, model);
+    return e.range.distance_m;
+  };
+  const Detection& unsure = detector.detect(r.grey, s.pose.roll_deg, hint);
+  ASSERT_TRUE(unsure.found) << to_string(unsure.failure);
+  std::printf("without the width's ratio: tower %.1f px wide, range %.1f m (true %.1f)\n",
+              unsure.tower() ? unsure.tower()->width_at_top_px : NAN, range_read(unsure),
+              r.truth.distance_tower_m);
+
+  hint.tower_width_ratio = 1.5;
+  const Detection& d = detector.detect(r.grey, s.pose.roll_deg, hint);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  EXPECT_LT(hub_error(d, r.truth), 3.0);
+  ASSERT_NE(d.tower(), nullptr);
+  if (d.tower()->two_edges) {
+    EXPECT_LT(d.tower()->width_at_top_px, 1.5 * r.truth.tower_width_at_top_px);
+  }
+  // The tower's own pair is taken; its right edge, hidden by the blade below 70 rows of it,
+  // still reads the range 20 % short (50 m): no longer the pair 2.4 times too wide.
+  const double range = range_read(d);
+  EXPECT_FALSE(range < 0.75 * r.truth.distance_tower_m) << range << " m";
+}
+
+TEST(HardCases, AnEdgeLeaningFarOffTheTowersTaperIsABladesWhateverTheChordsRead) {
+  // Closed-loop flight 13 at 46 m: the tower's left limb paired with the edge of the blade
+  // pointing down, 6.8 degrees off vertical. The blades, measured at that pair's scale, were as
+  // wide as it, which hid the wrong pair from the chord check; it read 30.1 m, and the UAV
+  // declared ARRIVED 16 m short of the inspection point.
+  SceneSpec s = random_loop_flights(14)[13].scene;
+  s.pose.position = Eigen::Vector3d(-26.8239, 37.4110, 84.0520);
+  s.pose.heading_deg = 147.2544;
+  s.pose.pitch_deg = -0.9041;
+  s.pose.roll_deg = -0.3238;
+  s.seed = 101303208;
+  const auto r = render(s);
+  SearchHint hint;
+  hint.window = cv::Rect(57, 0, 328, 270);
+  hint.coarse = true;
+  hint.hub =
+      cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
+  hint.tower_width_px = static_cast<float>(1.4 * r.truth.tower_width_at_top_px);
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, s.pose.roll_deg, hint);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
+                                         s.pose.pitch_deg, s.intrinsics, s.turbine.data_sheet());
+  std::printf("range %.1f m (%s, taper excess %.3f), true %.1f m\n", e.range.distance_m,
+              e.range.reason, e.range.taper_excess, r.truth.distance_tower_m);
+  EXPECT_FALSE(std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0) > 0.1)
+      << e.range.distance_m << " m";
+}
+
+TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
+  // Closed-loop flight 5 at 75 m: the tower's edges, followed up, run on past the nacelle to
+  // 10 rows above the hub, and the fit and the measuring row started there: 92 m. From below
+  // the hub it reads 88.5 m, still 17 % long: the left limb is shaded darker than the sea behind
+  // it near the top and lighter below, and its outline is found inside the tower (not fixed).
+  SceneSpec s = random_loop_flights(6)[5].scene;
+  s.pose.position = Eigen::Vector3d(-28.1456, 70.0247, 83.4094);
+  s.pose.heading_deg = 154.0786;
+  s.pose.pitch_deg = 0.3109;
+  s.pose.roll_deg = -0.4229;
+  s.seed = 100503375;
+  const auto r = render(s);
+  SearchHint hint;
+  hint.window = cv::Rect(109, 0, 296, 270);
+  hint.coarse = true;
+  hint.hub =
+      cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
+  hint.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, s.pose.roll_deg, hint);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  ASSERT_NE(d.tower(), nullptr);
+  const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
+                                         s.pose.pitch_deg, s.intrinsics, s.turbine.data_sheet());
+  std::printf(
+      "tower top found at row %.1f, the hub at %.1f, the true top at %.1f; range %.1f m "
+      "(%s), true %.1f m\n",
+      d.tower()->top.y, d.hub.y, r.truth.tower_top_px.y(), e.range.distance_m, e.range.reason,
+      r.truth.distance_tower_m);
+  EXPECT_GT(e.tower_edges.y_from, d.hub.y);
+  EXPECT_LT(e.range.distance_m, 1.2 * r.truth.distance_tower_m);
+}

@@ -36,7 +36,10 @@ struct EstimatorParams {
   // (68 % of errors on varied rendered views at 480x270: 0.11 and 0.03 widths).
   double hub_sigma_three_axes_widths = 0.03;
   double hub_sigma_two_axes_widths = 0.12;
-  double hub_sigma_lines_widths = 0.3;     // the lines' crossings alone
+  double hub_sigma_lines_widths = 0.3;  // the lines' crossings alone
+  // The tower's top is at least this far (tower widths) below the hub: under half the nacelle's
+  // height, which is more than the tower's width on real turbines.
+  double tower_top_below_hub_widths = 0.5;
   double min_hub_sigma_px = 1.0;           // the pixel grid's
   double blade_sigma_axes_deg = 1.0;       // a blade angle from its sub-pixel axis ...
   double blade_sigma_groups_deg = 2.0;     // ... and from its Hough segments' mean
@@ -58,6 +61,10 @@ struct EstimatorParams {
   // rotor's feathered blades look narrower than their chord.
   double min_chord_to_tower = 0.9;
   double max_taper_excess = 0.03;
+  // Widening faster still (4.6 deg between the edges) is a blade's edge whatever the chords
+  // read: they are measured at the wrong pair's scale, as wide as it. The tower's own pairs
+  // reach 0.034 in 99 of 100 frames over 20 closed-loop flights, 0.071 at most.
+  double max_taper_excess_any_chord = 0.08;
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).
