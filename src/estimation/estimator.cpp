@@ -47,7 +47,7 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
 
 // One tower edge fitted: the other looked for where the hub and the rotor's shape put it.
 void complete_tower_edges(const Detection& d, const cv::Mat& smoothed, const Tower& tower,
-                          double roll_deg, double pitch_deg, const Intrinsics& camera,
+                          double top_y, double roll_deg, double pitch_deg, const Intrinsics& camera,
                           const TurbineModel& turbine, const EstimatorParams& params,
                           FrameEstimate& e) {
   // A single Hough edge is kept as `left`; of a pair, the one fitted is known.
@@ -57,9 +57,9 @@ void complete_tower_edges(const Detection& d, const cv::Mat& smoothed, const Tow
     shapes[k] = yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg, camera,
                                      e.blade_sigma_deg, k == 0 ? -1 : +1);
   TowerEdges completed;
-  if (find_other_tower_edge(smoothed, e.tower_edges, side, tower.top.y, d.hub, e.hub_sigma_px,
-                            shapes, pitch_deg, camera, turbine, params.tower_edges,
-                            params.other_edge, completed))
+  if (find_other_tower_edge(smoothed, e.tower_edges, side, top_y, d.hub, e.hub_sigma_px, shapes,
+                            pitch_deg, camera, turbine, params.tower_edges, params.other_edge,
+                            completed))
     e.tower_edges = completed;
 }
 
@@ -133,20 +133,20 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   with_taper.tower_edges.taper = turbine.taper();
   // The tower meets the nacelle below the hub; edges followed up past that are the nacelle's,
   // the hub's or a blade's, and neither the fit nor the measuring row may start there.
-  Tower measured = *tower;
-  if (d.found)
-    measured.top.y =
-        std::max(measured.top.y,
-                 d.hub.y + static_cast<float>(params.tower_top_below_hub_widths * d.scale_px));
-  fit_tower_edges(smoothed, measured, with_taper.tower_edges, e.tower_edges);
+  const double top_y =
+      d.found
+          ? std::max<double>(tower->top.y, d.hub.y + params.tower_top_below_hub_widths * d.scale_px)
+          : tower->top.y;
+  with_taper.tower_edges.min_top_y = top_y;
+  fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
     blade_orientation(d, roll_deg, params, e);
     if (!e.tower_edges.ok() && e.blade_count == 3)
-      complete_tower_edges(d, smoothed, measured, roll_deg, pitch_deg, camera, turbine, with_taper,
-                           e);
+      complete_tower_edges(d, smoothed, *tower, top_y, roll_deg, pitch_deg, camera, turbine,
+                           with_taper, e);
   }
-  e.range = range_from_tower(e.tower_edges, measured.top.y, pitch_deg, camera, turbine);
+  e.range = range_from_tower(e.tower_edges, top_y, pitch_deg, camera, turbine);
   if (e.range.ok() && d.found) {
     const double chord = widest_solid_chord_px(d);
     const char* wrong = nullptr;

@@ -295,7 +295,8 @@ bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_
 bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
                      TowerEdges& edges) {
   edges = TowerEdges{};
-  const double y_from = std::max(0.0, tower.top.y + params.top_margin_px);
+  const double y_from =
+      std::max(0.0, std::max<double>(tower.top.y, params.min_top_y) + params.top_margin_px);
   const double y_to = smoothed.rows - 2.0;
   if (y_to - y_from < params.min_points) return false;
   edges.y_from = y_from;

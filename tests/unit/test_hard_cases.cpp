@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "rendered.hpp"
@@ -17,6 +18,19 @@ namespace {
 const Detection& detect(const test::Rendered& r) {
   static Detector detector;
   return detector.detect(r.grey, r.spec.pose.roll_deg);
+}
+
+// Closed-loop flight `index`'s scene as one of its frames saw it: the camera's pose and the
+// frame's noise seed, as run_closed_loop set them.
+SceneSpec loop_frame(int index, const Eigen::Vector3d& position, double heading_deg,
+                     double pitch_deg, double roll_deg, std::uint64_t seed) {
+  SceneSpec s = random_loop_flights(index + 1)[static_cast<size_t>(index)].scene;
+  s.pose.position = position;
+  s.pose.heading_deg = heading_deg;
+  s.pose.pitch_deg = pitch_deg;
+  s.pose.roll_deg = roll_deg;
+  s.seed = seed;
+  return s;
 }
 
 }  // namespace
@@ -180,12 +194,8 @@ TEST(HardCases, ALimbAndABladeEdgeMuchWiderThanTheTrackedRangeSaysAreNotTheTower
   // front of the tower's right half. Its right edge and the tower's left limb make a pair of
   // edges 41 px wide where the tower is 17; the blades measured at that scale look as wide, and
   // the range read 26.5 m. Often enough, over 20 s, for the distance filter to take it.
-  SceneSpec s = random_loop_flights(46)[45].scene;
-  s.pose.position = Eigen::Vector3d(-33.5111, -53.4923, 80.8189);
-  s.pose.heading_deg = 31.2596;
-  s.pose.pitch_deg = -0.7247;
-  s.pose.roll_deg = 0.1156;
-  s.seed = 104503536;
+  const SceneSpec s = loop_frame(45, Eigen::Vector3d(-33.5111, -53.4923, 80.8189), 31.2596, -0.7247,
+                                 0.1156, 104503536);
   const auto r = render(s);
   SearchHint hint;
   hint.window = cv::Rect(160, 24, 196, 246);
@@ -224,12 +234,8 @@ TEST(HardCases, AnEdgeLeaningFarOffTheTowersTaperIsABladesWhateverTheChordsRead)
   // pointing down, 6.8 degrees off vertical. The blades, measured at that pair's scale, were as
   // wide as it, which hid the wrong pair from the chord check; it read 30.1 m, and the UAV
   // declared ARRIVED 16 m short of the inspection point.
-  SceneSpec s = random_loop_flights(14)[13].scene;
-  s.pose.position = Eigen::Vector3d(-26.8239, 37.4110, 84.0520);
-  s.pose.heading_deg = 147.2544;
-  s.pose.pitch_deg = -0.9041;
-  s.pose.roll_deg = -0.3238;
-  s.seed = 101303208;
+  const SceneSpec s = loop_frame(13, Eigen::Vector3d(-26.8239, 37.4110, 84.0520), 147.2544, -0.9041,
+                                 -0.3238, 101303208);
   const auto r = render(s);
   SearchHint hint;
   hint.window = cv::Rect(57, 0, 328, 270);
@@ -253,12 +259,8 @@ TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
   // 10 rows above the hub, and the fit and the measuring row started there: 92 m. From below
   // the hub it reads 88.5 m, still 17 % long: the left limb is shaded darker than the sea behind
   // it near the top and lighter below, and its outline is found inside the tower (not fixed).
-  SceneSpec s = random_loop_flights(6)[5].scene;
-  s.pose.position = Eigen::Vector3d(-28.1456, 70.0247, 83.4094);
-  s.pose.heading_deg = 154.0786;
-  s.pose.pitch_deg = 0.3109;
-  s.pose.roll_deg = -0.4229;
-  s.seed = 100503375;
+  const SceneSpec s = loop_frame(5, Eigen::Vector3d(-28.1456, 70.0247, 83.4094), 154.0786, 0.3109,
+                                 -0.4229, 100503375);
   const auto r = render(s);
   SearchHint hint;
   hint.window = cv::Rect(109, 0, 296, 270);

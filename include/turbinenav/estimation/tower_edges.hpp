@@ -24,6 +24,7 @@ struct TowerEdgeParams {
   double taper = 0.0;  // the tower's diameter growth per metre down (its edges lean apart so)
   double min_gradient = 3.0;   // grey levels per pixel at the peak
   double top_margin_px = 3.0;  // rows below the tower's top left out (the nacelle's shadow)
+  double min_top_y = -1e9;     // the tower's top is not above this row (where the hub puts it)
   int min_points = 8;
   double beyond_pieces_frac =
       0.05;  // profiles reach this far (of the height) past an edge's pieces
