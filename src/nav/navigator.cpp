@@ -155,8 +155,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
       hint.tower_width_px =
           static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
       const double near = range - 3.0 * held_range_.sigma();
-      hint.tower_width_ratio = static_cast<float>(
-          near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : INFINITY);
+      hint.tower_width_ratio =
+          static_cast<float>(near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : NAN);
     } else if (detector_.last().found)
       hint.tower_width_px = detector_.last().scale_px;
     if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)

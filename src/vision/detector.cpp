@@ -110,17 +110,18 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
 
 void Detector::order_towers(const SearchHint& hint) {
   const std::vector<Tower>& towers = result_.towers;
-  tower_order_.resize(towers.size());
-  for (size_t i = 0; i < towers.size(); ++i)
-    tower_order_[i] = static_cast<int>(i);
   const float expected = hint.tower_width_px, ratio = hint.tower_width_ratio;
-  if (!(expected > 1.f) || !(ratio > 1.f)) return;
-  std::stable_partition(tower_order_.begin(), tower_order_.end(), [&](int i) {
-    const Tower& t = towers[static_cast<size_t>(i)];
-    if (!t.two_edges || !(t.width_at_top_px > 0.f)) return true;
+  const bool known = expected > 1.f && ratio > 1.f;
+  auto fits = [&](const Tower& t) {
+    if (!known || !t.two_edges || !(t.width_at_top_px > 0.f)) return true;
     const float r = t.width_at_top_px / expected;
     return r <= ratio && r * ratio >= 1.f;
-  });
+  };
+  // Two passes over a few candidates, into a vector that keeps its capacity: no allocation.
+  tower_order_.clear();
+  for (const bool first : {true, false})
+    for (size_t i = 0; i < towers.size(); ++i)
+      if (fits(towers[i]) == first) tower_order_.push_back(static_cast<int>(i));
 }
 
 void Detector::find_lines_coarse(const cv::Mat& grey) {

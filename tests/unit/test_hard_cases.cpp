@@ -33,6 +33,26 @@ SceneSpec loop_frame(int index, const Eigen::Vector3d& position, double heading_
   return s;
 }
 
+// The hint a track gave that frame: its search window and level, the hub predicted `off` the
+// true one, the tower `width_factor` times as wide as it is.
+SearchHint track_hint(const test::Rendered& r, cv::Rect window, bool coarse, cv::Point2f off,
+                      double width_factor) {
+  SearchHint hint;
+  hint.window = window;
+  hint.coarse = coarse;
+  hint.hub =
+      cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y())) +
+      off;
+  hint.tower_width_px = static_cast<float>(width_factor * r.truth.tower_width_at_top_px);
+  return hint;
+}
+
+// The frame's estimates from `detector`'s last detection, at the scene's camera attitude.
+FrameEstimate estimate_of(const Detector& detector, const Detection& d, const SceneSpec& s) {
+  return estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg, s.pose.pitch_deg,
+                        s.intrinsics, s.turbine.data_sheet());
+}
+
 }  // namespace
 
 TEST(HardCases, HorizonThroughTheHub) {
@@ -197,17 +217,10 @@ TEST(HardCases, ALimbAndABladeEdgeMuchWiderThanTheTrackedRangeSaysAreNotTheTower
   const SceneSpec s = loop_frame(45, Eigen::Vector3d(-33.5111, -53.4923, 80.8189), 31.2596, -0.7247,
                                  0.1156, 104503536);
   const auto r = render(s);
-  SearchHint hint;
-  hint.window = cv::Rect(160, 24, 196, 246);
-  hint.hub = cv::Point2f(static_cast<float>(r.truth.hub_px.x() + 2.0),
-                         static_cast<float>(r.truth.hub_px.y() + 1.0));
-  hint.tower_width_px = static_cast<float>(1.05 * r.truth.tower_width_at_top_px);
+  SearchHint hint = track_hint(r, cv::Rect(160, 24, 196, 246), false, {2.f, 1.f}, 1.05);
   Detector detector;
-  const TurbineModel model = s.turbine.data_sheet();
   auto range_read = [&](const Detection& d) {
-    const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
-                                           s.pose.pitch_deg, s.intrinsics, model);
-    return e.range.distance_m;
+    return estimate_of(detector, d, s).range.distance_m;
   };
   const Detection& unsure = detector.detect(r.grey, s.pose.roll_deg, hint);
   ASSERT_TRUE(unsure.found) << to_string(unsure.failure);
@@ -237,17 +250,11 @@ TEST(HardCases, AnEdgeLeaningFarOffTheTowersTaperIsABladesWhateverTheChordsRead)
   const SceneSpec s = loop_frame(13, Eigen::Vector3d(-26.8239, 37.4110, 84.0520), 147.2544, -0.9041,
                                  -0.3238, 101303208);
   const auto r = render(s);
-  SearchHint hint;
-  hint.window = cv::Rect(57, 0, 328, 270);
-  hint.coarse = true;
-  hint.hub =
-      cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
-  hint.tower_width_px = static_cast<float>(1.4 * r.truth.tower_width_at_top_px);
   Detector detector;
-  const Detection& d = detector.detect(r.grey, s.pose.roll_deg, hint);
+  const Detection& d = detector.detect(
+      r.grey, s.pose.roll_deg, track_hint(r, cv::Rect(57, 0, 328, 270), true, {0.f, 0.f}, 1.4));
   ASSERT_TRUE(d.found) << to_string(d.failure);
-  const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
-                                         s.pose.pitch_deg, s.intrinsics, s.turbine.data_sheet());
+  const FrameEstimate e = estimate_of(detector, d, s);
   std::printf("range %.1f m (%s, taper excess %.3f), true %.1f m\n", e.range.distance_m,
               e.range.reason, e.range.taper_excess, r.truth.distance_tower_m);
   EXPECT_FALSE(std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0) > 0.1)
@@ -262,18 +269,12 @@ TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
   const SceneSpec s = loop_frame(5, Eigen::Vector3d(-28.1456, 70.0247, 83.4094), 154.0786, 0.3109,
                                  -0.4229, 100503375);
   const auto r = render(s);
-  SearchHint hint;
-  hint.window = cv::Rect(109, 0, 296, 270);
-  hint.coarse = true;
-  hint.hub =
-      cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
-  hint.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
   Detector detector;
-  const Detection& d = detector.detect(r.grey, s.pose.roll_deg, hint);
+  const Detection& d = detector.detect(
+      r.grey, s.pose.roll_deg, track_hint(r, cv::Rect(109, 0, 296, 270), true, {0.f, 0.f}, 1.0));
   ASSERT_TRUE(d.found) << to_string(d.failure);
   ASSERT_NE(d.tower(), nullptr);
-  const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), s.pose.roll_deg,
-                                         s.pose.pitch_deg, s.intrinsics, s.turbine.data_sheet());
+  const FrameEstimate e = estimate_of(detector, d, s);
   std::printf(
       "tower top found at row %.1f, the hub at %.1f, the true top at %.1f; range %.1f m "
       "(%s), true %.1f m\n",
