@@ -44,6 +44,8 @@ const char* to_string(DetectFailure failure) {
       return "blades-without-body";
     case DetectFailure::kNoHubBody:
       return "no-hub-body";
+    case DetectFailure::kTowerAboveHub:
+      return "tower-above-hub";
     case DetectFailure::kNoHub:
       return "no-hub";
   }
@@ -265,6 +267,11 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
     r.failure = DetectFailure::kNoHub;
     return false;
   }
+  if (r.tower_index >= 0 && tower_above_hub(tower, roll_deg)) {
+    r.failure = DetectFailure::kTowerAboveHub;
+    r.axes.clear();
+    return false;
+  }
   if (params_.refine_with_axes) {
     const DetectFailure bodies = judge_blade_bodies(r.axes, r.scale_px);
     if (bodies != DetectFailure::kNone) {
@@ -283,6 +290,17 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
     }
   }
   return true;
+}
+
+bool Detector::tower_above_hub(const Tower& tower, double roll_deg) const {
+  const Detection& r = result_;
+  const double up = wrap_deg(-roll_deg);
+  for (const Blade& b : r.blades)
+    if (angle_between_deg(b.angle_deg, up) <= params_.tower_continued_by_blade_deg) return false;
+  // Along the image's up as the camera's roll turns it.
+  const double a = up * CV_PI / 180.0;
+  const double rise = (tower.top.x - r.hub.x) * std::sin(a) - (tower.top.y - r.hub.y) * std::cos(a);
+  return rise > params_.max_tower_rise_widths * r.scale_px;
 }
 
 DetectFailure Detector::judge_blade_bodies(const std::vector<BladeAxis>& axes,

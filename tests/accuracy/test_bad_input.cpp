@@ -56,7 +56,8 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
 // Buildings, guyed masts and lattice pylons: verticals to the ground and lines
 // converging above them. Issue 7 wants no hub here at all; the rotor checks (a
 // blade within 80 degrees of up, two blades seen as solid bodies whose axes
-// cross at the hub, their chords alike) remove nearly all.
+// cross at the hub, their chords alike, no tower rising far above the hub) remove
+// nearly all.
 TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(5);
@@ -79,11 +80,10 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  // 1 of 200 scenes and 0 of 1000 frames today (7 and 0 before the body and
-  // chord tests, 33 and 72 before two blade bodies were required, 39 and 143
-  // before session 4); on the series of seeds 1, 2, 3 and 11: 2-6 scenes
-  // and 0-6 translations (9-18 and 4-12 before).
-  // Issue 7 wants none: these only tighten.
-  EXPECT_LE(scenes_with_hub, 2);
-  EXPECT_LE(t.translations, 1);
+  // 0 of 200 scenes and 0 of 1000 frames today, since a tower may not rise far above the hub
+  // (1 and 0 before; 7 and 0 before the body and chord tests, 33 and 72 before two blade bodies
+  // were required, 39 and 143 before session 4); on the series of seeds 1, 2, 3 and 11: 0-5
+  // scenes and no translation (2-6 and 0-6 before). Issue 7 wants none: these only tighten.
+  EXPECT_LE(scenes_with_hub, 1);
+  EXPECT_EQ(t.translations, 0);
 }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <opencv2/imgproc.hpp>
 
 #include "rendered.hpp"
+#include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/vision/blade_axis.hpp"
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
@@ -280,4 +282,41 @@ TEST(HubBody, NoJudgementWithoutBackgroundInTheImage) {
   const HubBody body = hub_body(img, {30.f, 30.f}, blades, 180.0, 40.0, {});
   EXPECT_FALSE(body.judged);
   EXPECT_TRUE(body.ok({}));
+}
+
+TEST(Hub, NoRotorUnderWhichTheTowerGoesOnFarAboveTheHub) {
+  // Structures seed 11, view 63: wires and a mast's guys cross in front of a building whose
+  // corner, taken for a tower's one edge, rises four of its assumed widths above the crossing
+  // (and ends below it). No blade points up to continue it there: not a tower under a rotor.
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  std::mt19937_64 rng(11);
+  SceneSpec view;
+  for (int i = 0; i <= 63; ++i)
+    view = random_structures_view(rng, k);
+  const auto r = render(view);
+  DetectorParams lax;
+  lax.max_tower_rise_widths = INFINITY;
+  Detector detector(lax);
+  const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(d.found) << "the scene no longer shows the case: " << to_string(d.failure);
+  ASSERT_NE(d.tower(), nullptr);
+  EXPECT_GT(d.hub.y - d.tower()->top.y, 1.5 * d.scale_px);
+  detector.set_params(DetectorParams{});
+  EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
+}
+
+TEST(Hub, ATowerMayRiseAboveTheHubAlongABladePointingUp) {
+  // Followed up its edges, a tower's top passes the hub when the blade pointing up continues
+  // them (here straight up, on the axis): the rule above leaves that rotor alone.
+  const auto r = render(easy_view(45.0, 0.0, 0.0));
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, 0.0);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  EXPECT_LT(hub_error(d, r.truth), 3.0);
+  ASSERT_NE(d.tower(), nullptr);
+  EXPECT_GT(d.hub.y - d.tower()->top.y, 1.5 * d.scale_px);
+  DetectorParams no_blade_continues;
+  no_blade_continues.tower_continued_by_blade_deg = -1.0;
+  detector.set_params(no_blade_continues);
+  EXPECT_FALSE(detector.detect(r.grey, 0.0).found);
 }

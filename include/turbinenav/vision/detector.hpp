@@ -52,6 +52,12 @@ struct DetectorParams {
   // BladeAxis::solid), their axes crossing at it (with refine_with_axes;
   // without it, none).
   int min_blade_bodies = 2;
+  // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
+  // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
+  // angle below) continues them. A building's corner or a pylon's leg going on far above
+  // where wires and braces cross is not a tower under a rotor.
+  double max_tower_rise_widths = 1.5;
+  double tower_continued_by_blade_deg = 20.0;
   HubBodyParams hub_body;
   bool require_hub_body = true;
   int min_blades = 2;
@@ -75,6 +81,7 @@ enum class DetectFailure {
   kBladesWithoutChord,
   kBladesUnalike,
   kNoHubBody,
+  kTowerAboveHub,
   kNoHub
 };
 
@@ -155,6 +162,8 @@ class Detector {
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
   bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
+  // Does `tower` rise farther above the hub than a tower under a rotor can?
+  bool tower_above_hub(const Tower& tower, double roll_deg) const;
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
 
   DetectorParams params_;
