@@ -55,6 +55,31 @@ double limb_outline(const uchar* p, int cols, int c0, int outward, double reach_
   return turn < 0 ? NAN : refine_peak(p, turn);
 }
 
+// A limb shaded away from the light with no step at its outline, on a background as grey as
+// the shade: the grey ramps up from the outline into the tower, and the gradient rises from it
+// to a peak well inside and stays high on. The outline is where the rise is half the peak (a
+// ramp's start blurred is half its slope there); a blurred step falls off its peak alike on
+// both sides, and its outline is the peak. NaN unless the gradient, from the peak at `c`,
+// stays above half as far inward as outward plus `min_asymmetry_px`, or the peak is below
+// `min_gradient` (on a faint edge the spread is the noise's).
+double ramp_start(const uchar* p, int cols, int c, int outward, double min_asymmetry_px,
+                  double min_gradient) {
+  auto g = [&](int k) { return 0.5 * (static_cast<int>(p[k + 1]) - p[k - 1]); };
+  const double sense = g(c) > 0.0 ? 1.0 : -1.0;
+  if (sense * g(c) < min_gradient) return NAN;
+  const double half = 0.5 * sense * g(c);
+  auto inside = [&](int k) { return k >= 1 && k <= cols - 2; };
+  int out = c, in = c;
+  while (inside(out + outward) && sense * g(out + outward) >= half)
+    out += outward;
+  while (inside(in - outward) && sense * g(in - outward) >= half)
+    in -= outward;
+  const int beyond = out + outward;
+  if (!inside(beyond) || std::abs(in - c) - std::abs(out - c) < min_asymmetry_px) return NAN;
+  const double high = sense * g(out), low = sense * g(beyond);
+  return out + outward * (high - half) / std::max(high - low, 1e-9);
+}
+
 // Sub-pixel column of the tower's outline on one row near x0 (the Hough edge).
 // On a tower lit from one side the shaded limb is darker than both the lit
 // side and the background: its strongest gradient is the shading ramp on the
@@ -113,9 +138,16 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side,
   }
   if (best >= 0) {
     near = refine_peak(p, best);
+    double limb = NAN;
     if (side != 0) {
-      const double limb = limb_outline(p, img.cols, best, side, outward_px, min_gradient);
+      limb = limb_outline(p, img.cols, best, side, outward_px, min_gradient);
       if (std::isfinite(limb)) near = limb;
+    }
+    // Only the shaded edge ramps so: a lit edge is its outline.
+    if (outward != 0 && !std::isfinite(limb)) {
+      const double start = ramp_start(p, img.cols, best, outward, params.ramp_min_asymmetry_px,
+                                      params.ramp_min_gradient);
+      if (std::isfinite(start)) near = start;
     }
   }
 }

@@ -346,6 +346,25 @@ TEST(Estimation, LitLimbOutlineIsTheStepAfterTheRamp) {
   EXPECT_NEAR(edges.right.x_at(180.0), 129.5, 0.3);
 }
 
+// A limb shaded gently into the tower, with no step at its outline (closed-loop flight 5's
+// tower against the sea, 75 m out, one row of its smoothed frame): the steepest gradient is
+// 2.3 px inside the outline, and the range read 8-15 % long. Where the gradient stays high
+// inward of its peak, not outward, the outline is where it has risen to half the peak.
+TEST(Estimation, AShadingRampsOutlineIsWhereItStarts) {
+  // Columns 96-122: true outline at 100.21 on the left, 118.78 on the right.
+  const int profile[] = {95,  96,  96,  99,  105, 117, 134, 152, 169, 183, 194, 204, 212, 219,
+                         224, 228, 231, 233, 233, 231, 225, 212, 185, 148, 116, 101, 96};
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(95));
+  for (int y = 100; y < 270; ++y)
+    for (int i = 0; i < 27; ++i)
+      grey.at<uchar>(y, 96 + i) = static_cast<uchar>(profile[i]);
+  const Tower tower = two_edge_tower(102.5f, 119.f, 100.f);  // Hough took the ramp's steepest
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 100.21, 0.4);
+  EXPECT_NEAR(edges.right.x_at(180.0), 118.78, 0.4);  // the lit edge is a step: its peak
+}
+
 // The shaded limb's outline is looked for outside the edge found; a blade pointing down
 // beside the tower, with ground between, has an edge there too. It leans: not the tower's.
 TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {

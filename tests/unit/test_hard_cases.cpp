@@ -264,8 +264,9 @@ TEST(HardCases, AnEdgeLeaningFarOffTheTowersTaperIsABladesWhateverTheChordsRead)
 TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
   // Closed-loop flight 5 at 75 m: the tower's edges, followed up, run on past the nacelle to
   // 10 rows above the hub, and the fit and the measuring row started there: 92 m. From below
-  // the hub it reads 88.5 m, still 17 % long: the left limb is shaded darker than the sea behind
-  // it near the top and lighter below, and its outline is found inside the tower (not fixed).
+  // the hub, 88.5 m: the left limb shades gently into the tower, with no step at its outline,
+  // and the steepest gradient is 2-3 px inside it. Taken where the ramp starts, 81.7 m (the
+  // limb darker than the sea near the top still puts some rows inside).
   const SceneSpec s = loop_frame(5, Eigen::Vector3d(-28.1456, 70.0247, 83.4094), 154.0786, 0.3109,
                                  -0.4229, 100503375);
   const auto r = render(s);
@@ -281,5 +282,5 @@ TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
       d.tower()->top.y, d.hub.y, r.truth.tower_top_px.y(), e.range.distance_m, e.range.reason,
       r.truth.distance_tower_m);
   EXPECT_GT(e.tower_edges.y_from, d.hub.y);
-  EXPECT_LT(e.range.distance_m, 1.2 * r.truth.distance_tower_m);
+  EXPECT_LT(e.range.distance_m, 1.12 * r.truth.distance_tower_m);
 }

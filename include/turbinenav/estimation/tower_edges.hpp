@@ -18,6 +18,10 @@ struct TowerEdgeParams {
   double outer_peak_frac = 0.4;  // an outline peak this strong relative to the strongest
   double strip_min_step = 6.0;   // grey levels between the strip it adds and the background
   double ramp_offset_px = 1.5;   // an outline this far beyond the edge found makes it a ramp
+  // A shaded edge's gradient staying above half its peak this much farther inward than outward
+  // is a shading ramp's (outline_peak's ramp_start): its outline is the half-peak outward.
+  double ramp_min_asymmetry_px = 2.0;
+  double ramp_min_gradient = 8.0;     // grey levels per pixel at its peak
   double max_outline_turn_deg = 2.0;  // and it is parallel to that edge within this
   double max_edge_turn_deg = 2.0;     // from its Hough edge's direction (beyond its own spread)
   double max_edges_apart_deg = 1.0;   // the two edges' directions, beyond the taper's
