@@ -139,6 +139,13 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
           : tower->top.y;
   with_taper.tower_edges.min_top_y = top_y;
   fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);
+  if (d.found && !tower->two_edges && e.tower_edges.left.ok()) {
+    TowerEdges sided;  // a single edge is fitted as `left`, whichever side it is
+    fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, -1);
+    e.single_edge_as_left = sided.left;
+    fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, +1);
+    e.single_edge_as_right = sided.left;
+  }
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
     blade_orientation(d, roll_deg, params, e);

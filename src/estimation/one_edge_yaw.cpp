@@ -25,16 +25,28 @@ YawEstimate relative_yaw_from_one_edge(cv::Point2f hub, double hub_sigma_px, con
                                        double known_yaw_deg, double known_sigma_deg,
                                        const Intrinsics& camera, const TurbineModel& turbine,
                                        const OneEdgeYawParams& params) {
+  return relative_yaw_from_one_edge(hub, hub_sigma_px, edge, edge, side, distance_m,
+                                    distance_sigma_m, known_yaw_deg, known_sigma_deg, camera,
+                                    turbine, params);
+}
+
+YawEstimate relative_yaw_from_one_edge(cv::Point2f hub, double hub_sigma_px,
+                                       const EdgeLine& as_left, const EdgeLine& as_right, int side,
+                                       double distance_m, double distance_sigma_m,
+                                       double known_yaw_deg, double known_sigma_deg,
+                                       const Intrinsics& camera, const TurbineModel& turbine,
+                                       const OneEdgeYawParams& params) {
   YawEstimate none;
   none.status = YawEstimate::Status::kNoTowerAxis;
   const double r = 0.5 * turbine.tower_top_diameter;
-  if (!edge.ok() || !std::isfinite(hub.y) || !std::isfinite(known_yaw_deg) ||
+  if (!as_left.ok() || !as_right.ok() || !std::isfinite(hub.y) || !std::isfinite(known_yaw_deg) ||
       !(distance_m > turbine.hub_offset + r) || !(distance_sigma_m >= 0.0))
     return none;
   YawEstimate found;
   int inside_gate = 0;
   for (int s : {+1, -1}) {
     if (side != 0 && s != side) continue;
+    const EdgeLine& edge = s > 0 ? as_left : as_right;
     auto yaw_at = [&](double d) {
       return relative_yaw(hub, hub_sigma_px, with_other_edge(edge, s, hub.y, d, camera, turbine), d,
                           0.0, camera, turbine);

@@ -325,7 +325,7 @@ bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_
 }
 
 bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
-                     TowerEdges& edges) {
+                     TowerEdges& edges, int single_side) {
   edges = TowerEdges{};
   const double y_from =
       std::max(0.0, std::max<double>(tower.top.y, params.min_top_y) + params.top_margin_px);
@@ -333,9 +333,9 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   if (y_to - y_from < params.min_points) return false;
   edges.y_from = y_from;
   edges.y_to = y_to;
-  // A single edge has no known outside: it is refined where it is. Of two, only the shaded
-  // one (the darker just inside) can have its outline beyond a shading ramp: a lit edge is
-  // the outline itself.
+  // A single edge has no known outside unless the caller says: it is refined where it is. Of
+  // two, only the shaded one (the darker just inside) can have its outline beyond a shading
+  // ramp: a lit edge is the outline itself.
   const double width = tower.two_edges ? tower.width_at(static_cast<float>(y_to)) : NAN;
   int shaded = 0;
   if (tower.two_edges) {
@@ -357,7 +357,8 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   };
   double left_from = y_from, left_to = y_to, right_from = y_from, right_to = y_to;
   auto fit_left = [&](double along_b) {
-    return fit_edge(smoothed, tower.left, shaded == -1 ? -1 : 0, tower.two_edges ? -1 : 0, width,
+    const int outward = tower.two_edges ? (shaded == -1 ? -1 : 0) : single_side;
+    return fit_edge(smoothed, tower.left, outward, tower.two_edges ? -1 : single_side, width,
                     left_from, left_to, params, edges.left, along_b);
   };
   auto fit_right = [&](double along_b) {

@@ -61,10 +61,12 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& wor
   if (!tower || edges.left.ok() == edges.right.ok() || !std::isfinite(yaw_.value())) return;
   // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`.
   const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
+  const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
+  const bool sided = estimate_.single_edge_as_left.ok() && estimate_.single_edge_as_right.ok();
   YawEstimate y = relative_yaw_from_one_edge(
-      d.hub, estimate_.hub_sigma_px, edges.left.ok() ? edges.left : edges.right, side,
-      held_range_.value(), held_range_.sigma(), yaw_.value(), yaw_.sigma(), work_camera,
-      params_.turbine, params_.one_edge_yaw);
+      d.hub, estimate_.hub_sigma_px, sided ? estimate_.single_edge_as_left : edge,
+      sided ? estimate_.single_edge_as_right : edge, side, held_range_.value(), held_range_.sigma(),
+      yaw_.value(), yaw_.sigma(), work_camera, params_.turbine, params_.one_edge_yaw);
   if (!y.ok()) return;
   // The gap's model error, as where both edges are seen (combine_yaw).
   y.sigma_deg = std::hypot(y.sigma_deg, params_.estimator.gap_model_sigma_deg);

@@ -346,6 +346,28 @@ TEST(Estimation, LitLimbOutlineIsTheStepAfterTheRamp) {
   EXPECT_NEAR(edges.right.x_at(180.0), 129.5, 0.3);
 }
 
+// One edge seen, Hough's on the step from the tower's face onto the lit strip of its limb (a
+// blade hides the other limb; closed-loop flight 2 at 30 m, where this read the yaw 4 degrees
+// toward 0): where it is, the edge is that step. As the tower's right edge, its outline is past
+// the strip; as its left, the strip would be outside the tower, and the step stays.
+TEST(Estimation, ASingleEdgeIsFittedAsTheOutlineOfEachSideItMayBe) {
+  cv::Mat lit(270, 480, CV_8UC1, cv::Scalar(60));
+  cv::rectangle(lit, cv::Rect(100, 100, 30, 170), cv::Scalar(120), cv::FILLED);
+  cv::rectangle(lit, cv::Rect(126, 100, 4, 170), cv::Scalar(200), cv::FILLED);
+  cv::GaussianBlur(lit, lit, cv::Size(5, 5), 1.0);
+  Tower tower;
+  tower.left = tower.right = {{125.5f, 269.f}, {125.5f, 100.f}};
+  tower.top = {125.5f, 100.f};
+  TowerEdges where_it_is, as_left, as_right;
+  fit_tower_edges(lit, tower, TowerEdgeParams{}, where_it_is);
+  fit_tower_edges(lit, tower, TowerEdgeParams{}, as_left, -1);
+  fit_tower_edges(lit, tower, TowerEdgeParams{}, as_right, +1);
+  ASSERT_TRUE(where_it_is.left.ok() && as_left.left.ok() && as_right.left.ok());
+  EXPECT_NEAR(where_it_is.left.x_at(180.0), 125.5, 0.3);
+  EXPECT_NEAR(as_left.left.x_at(180.0), 125.5, 0.3);
+  EXPECT_NEAR(as_right.left.x_at(180.0), 129.5, 0.3);
+}
+
 // A limb shaded gently into the tower, with no step at its outline (closed-loop flight 5's
 // tower against the sea, 75 m out, one row of its smoothed frame): the steepest gradient is
 // 2.3 px inside the outline, and the range read 8-15 % long. Where the gradient stays high

@@ -18,6 +18,9 @@ namespace turbinenav {
 
 struct FrameEstimate {
   TowerEdges tower_edges;
+  // With one tower edge seen, that edge fitted as the tower's left outline and as its right:
+  // which it is the range and yaw held may tell (see one_edge_yaw.hpp).
+  EdgeLine single_edge_as_left, single_edge_as_right;
   RangeEstimate range;
   YawEstimate yaw;
   double hub_sigma_px = NAN;               // the detected hub's uncertainty, each axis

@@ -31,4 +31,14 @@ YawEstimate relative_yaw_from_one_edge(cv::Point2f hub, double hub_sigma_px, con
                                        const Intrinsics& camera, const TurbineModel& turbine,
                                        const OneEdgeYawParams& params = {});
 
+// The same with the edge fitted for each side it may be on (FrameEstimate's
+// single_edge_as_left and _as_right): beside a lit limb's strip the outline lies some pixels
+// from where the edge is seen, on the side away from the tower.
+YawEstimate relative_yaw_from_one_edge(cv::Point2f hub, double hub_sigma_px,
+                                       const EdgeLine& as_left, const EdgeLine& as_right, int side,
+                                       double distance_m, double distance_sigma_m,
+                                       double known_yaw_deg, double known_sigma_deg,
+                                       const Intrinsics& camera, const TurbineModel& turbine,
+                                       const OneEdgeYawParams& params = {});
+
 }  // namespace turbinenav

@@ -56,8 +56,10 @@ struct TowerEdges {
 };
 
 // `smoothed` is the grey image the detector smoothed (CV_8UC1).
+// A single edge (kept as `left`) is fitted where it is, or, with `single_side` -1 or +1, as
+// the tower's left or right outline: beyond a lit limb's strip or a shading ramp on that side.
 bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdgeParams& params,
-                     TowerEdges& edges);
+                     TowerEdges& edges, int single_side = 0);
 
 // One edge alone, near `guess`: the strongest gradient within `search_px` of it
 // on each profiled row of [y_from, y_to], then the robust line through them.
