@@ -402,9 +402,12 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   st.last_time_s = time_s;
 
   const Intrinsics camera = st.active.camera(width, height);
+  const bool limited_range =
+      GST_VIDEO_INFO_IS_YUV(&frame->info) &&
+      GST_VIDEO_INFO_COLORIMETRY(&frame->info).range != GST_VIDEO_COLOR_RANGE_0_255;
   const cv::Mat grey = grey_view(
       format, width, height, static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)),
-      GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch);
+      GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch, limited_range);
   const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps);
 
   if (st.active.overlay && st.frame_writable) {

@@ -71,3 +71,26 @@ TEST(Grey, TinyFramesWork) {
   ASSERT_EQ(g.total(), 1u);
   EXPECT_NEAR(g.at<uchar>(0, 0), 0.114 * 10 + 0.587 * 20 + 0.299 * 30, 1.0);
 }
+
+TEST(Grey, LimitedRangeLumaIsStretchedToFullGrey) {
+  // Video's 16-235 luma: black and white at 0 and 255, mid-grey in the middle, foot- and
+  // headroom clipped; the grey levels then mean what they do in RGB.
+  const int w = 9, h = 3;
+  const size_t stride = 16;
+  std::vector<std::uint8_t> plane(stride * h, 126);
+  const std::uint8_t row[] = {0, 16, 17, 126, 235, 236, 255, 60, 200};
+  std::copy(std::begin(row), std::end(row), plane.begin() + stride);
+  cv::Mat scratch;
+  for (PixelFormat f : {PixelFormat::kI420, PixelFormat::kNV12}) {
+    const cv::Mat g = grey_view(f, w, h, plane.data(), stride, scratch, true);
+    ASSERT_EQ(g.size(), cv::Size(w, h));
+    EXPECT_NE(g.data, plane.data()) << to_string(f);
+    const int expected[] = {0, 0, 1, 128, 255, 255, 255, 51, 214};
+    for (int x = 0; x < w; ++x)
+      EXPECT_EQ(g.at<uchar>(1, x), expected[x]) << to_string(f) << " luma " << int(row[x]);
+  }
+  // Full-range luma and GRAY8 stay as they are, without a copy.
+  EXPECT_EQ(grey_view(PixelFormat::kI420, w, h, plane.data(), stride, scratch).data, plane.data());
+  EXPECT_EQ(grey_view(PixelFormat::kGray8, w, h, plane.data(), stride, scratch, true).data,
+            plane.data());
+}
