@@ -139,19 +139,20 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
           : tower->top.y;
   with_taper.tower_edges.min_top_y = top_y;
   fit_tower_edges(smoothed, *tower, with_taper.tower_edges, e.tower_edges);
-  if (d.found && !tower->two_edges && e.tower_edges.left.ok()) {
-    TowerEdges sided;  // a single edge is fitted as `left`, whichever side it is
-    fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, -1);
-    e.single_edge_as_left = sided.left;
-    fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, +1);
-    e.single_edge_as_right = sided.left;
-  }
   if (d.found) {
     e.hub_sigma_px = hub_sigma_px(d, params);
     blade_orientation(d, roll_deg, params, e);
     if (!e.tower_edges.ok() && e.blade_count == 3)
       complete_tower_edges(d, smoothed, *tower, top_y, roll_deg, pitch_deg, camera, turbine,
                            with_taper, e);
+    // Only a single edge left alone is read for the yaw on its own (one_edge_yaw.hpp).
+    if (!tower->two_edges && e.tower_edges.left.ok() && !e.tower_edges.right.ok()) {
+      TowerEdges sided;  // a single edge is fitted as `left`, whichever side it is
+      fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, -1);
+      e.single_edge_as_left = sided.left;
+      fit_tower_edges(smoothed, *tower, with_taper.tower_edges, sided, +1);
+      e.single_edge_as_right = sided.left;
+    }
   }
   e.range = range_from_tower(e.tower_edges, top_y, pitch_deg, camera, turbine);
   if (e.range.ok() && d.found) {

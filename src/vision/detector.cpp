@@ -6,6 +6,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "turbinenav/angles.hpp"
+
 namespace turbinenav {
 
 namespace {
@@ -298,7 +300,7 @@ bool Detector::tower_above_hub(const Tower& tower, double roll_deg) const {
   for (const Blade& b : r.blades)
     if (angle_between_deg(b.angle_deg, up) <= params_.tower_continued_by_blade_deg) return false;
   // Along the image's up as the camera's roll turns it.
-  const double a = up * CV_PI / 180.0;
+  const double a = deg2rad(up);
   const double rise = (tower.top.x - r.hub.x) * std::sin(a) - (tower.top.y - r.hub.y) * std::cos(a);
   return rise > params_.max_tower_rise_widths * r.scale_px;
 }
