@@ -169,18 +169,23 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
       e.range.reason = wrong;
     }
   }
-  if (d.found) {
-    e.yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, e.range.distance_m, e.range.sigma_m,
-                         camera, turbine);
-    // The shape gives |psi|; its sign is the gap's, which needs no range.
-    if (e.blade_count == 3 && std::isfinite(e.yaw.delta_px) && e.yaw.delta_px != 0.0) {
-      const RotorShapeYaw shape =
-          yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg, camera, e.blade_sigma_deg,
-                               e.yaw.delta_px > 0 ? 1 : -1);
-      e.yaw = combine_yaw(e.yaw, shape, e.blade_sigma_deg, params);
-    }
-  }
+  if (d.found) e.yaw = frame_yaw(d, e, e.range, roll_deg, pitch_deg, camera, turbine, params);
   return e;
+}
+
+YawEstimate frame_yaw(const Detection& d, const FrameEstimate& e, const RangeEstimate& range,
+                      double roll_deg, double pitch_deg, const Intrinsics& camera,
+                      const TurbineModel& turbine, const EstimatorParams& params) {
+  YawEstimate yaw = relative_yaw(d.hub, e.hub_sigma_px, e.tower_edges, range.distance_m,
+                                 range.sigma_m, camera, turbine);
+  // The shape gives |psi|; its sign is the gap's, which needs no range.
+  if (e.blade_count == 3 && std::isfinite(yaw.delta_px) && yaw.delta_px != 0.0) {
+    const RotorShapeYaw shape = yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg,
+                                                     camera, e.blade_sigma_deg,
+                                                     yaw.delta_px > 0 ? 1 : -1);
+    yaw = combine_yaw(yaw, shape, e.blade_sigma_deg, params);
+  }
+  return yaw;
 }
 
 }  // namespace turbinenav

@@ -89,16 +89,23 @@ void Navigator::read_yaw_from_rotor_shape(const Detection& d, double roll_deg, d
   estimate_.yaw.take(shape);
 }
 
-void Navigator::range_from_blade_chord(double time_s, const Detection& d,
-                                       const Intrinsics& work_camera) {
+void Navigator::range_from_blade_chord(double time_s, const Detection& d, double roll_deg,
+                                       double pitch_deg, const Intrinsics& work_camera) {
   // What was learned belongs to the turbine tracked.
   if (!tracker_.valid()) {
     chord_scale_.reset();
     return;
   }
   if (!tracker_.measured()) return;
-  estimate_.range = chord_scale_.update(time_s, estimate_.range, d.axes, d.scale_px, work_camera.fx,
+  const RangeEstimate tower = estimate_.range;
+  estimate_.range = chord_scale_.update(time_s, tower, d.axes, d.scale_px, work_camera.fx,
                                         params_.turbine);
+  // A tower's range the chords refuse comes from a wrong pair of edges (a blade's edge taken
+  // for the tower's), whose axis puts the gap as far wrong: the yaw is read without it, as
+  // where the estimator itself refuses a pair.
+  if (tower.ok() && !(estimate_.range.distance_m == tower.distance_m))
+    estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
+                              params_.turbine, params_.estimator);
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -176,7 +183,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
-  range_from_blade_chord(time_s, d, work_camera);
+  range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold(held_range_, distance_, time_s, distance_rate * dt);

@@ -155,3 +155,54 @@ TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {
   p.blade_chord.min_learned = 1 << 30;
   EXPECT_FALSE(run(p, truth_m).ok());
 }
+
+TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
+  // Closed-loop flight 43 orbiting toward the rotor's axis 45 m out: from 56 s on the pair of
+  // edges taken for the tower is a blade's edge with the tower's, its range (35-37 m) refused
+  // by the chords learned before (44 m). Its axis put the gap yaw at -4 deg for a true -13, and
+  // the UAV arrived on it, 12.7 deg off.
+  const LoopFlight flight = random_loop_flights(44)[43];
+  struct Waypoint {
+    double t, x, y, z, heading;
+  };
+  const Waypoint path[] = {{31.7, -12.759, 43.268, 81.895, 155.73},
+                           {40.0, -7.782, 45.079, 81.838, 164.15},
+                           {50.0, 4.639, 46.792, 81.734, 178.65},
+                           {56.0, 11.006, 46.185, 81.432, 187.60},
+                           {60.0, 12.984, 45.907, 81.358, 191.57},
+                           {63.7, 13.655, 44.751, 81.717, 194.98}};
+  NavigatorParams p;
+  p.turbine = flight.scene.turbine.data_sheet();
+  Navigator navigator(p);
+  int refused = 0, gap_yaws = 0, yaws = 0;
+  double worst_deg = 0.0;
+  for (size_t w = 0; w + 1 < std::size(path); ++w) {
+    const Waypoint &a = path[w], &b = path[w + 1];
+    for (double t = a.t; t < b.t - 1e-9; t += 0.1) {
+      const double s = (t - a.t) / (b.t - a.t);
+      SceneSpec spec = flight.scene;
+      spec.pose.position = Eigen::Vector3d(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y),
+                                           a.z + s * (b.z - a.z));
+      spec.pose.heading_deg = a.heading + s * (b.heading - a.heading);
+      spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
+      spec.seed = static_cast<uint64_t>(t * 10.0);
+      const auto r = test::render(spec);
+      navigator.process(r.grey, t, 0.0, 0.0, spec.intrinsics);
+      if (t < 56.0) continue;
+      const FrameEstimate& e = navigator.estimate();
+      if (std::strcmp(e.range.reason, "tower-chords-disagree") != 0) continue;
+      ++refused;
+      if (!e.yaw.ok()) continue;
+      ++yaws;
+      gap_yaws += e.yaw.source == YawEstimate::Source::kGap ||
+                  e.yaw.source == YawEstimate::Source::kBoth;
+      worst_deg = std::max(worst_deg, std::abs(e.yaw.yaw_deg - r.truth.yaw_deg));
+    }
+  }
+  std::printf("%d frames' tower ranges refused, %d yaws on them (%d from the gap), worst %.1f deg "
+              "off\n",
+              refused, yaws, gap_yaws, worst_deg);
+  ASSERT_GE(refused, 10);
+  EXPECT_EQ(gap_yaws, 0);
+  EXPECT_LE(worst_deg, 4.0);
+}

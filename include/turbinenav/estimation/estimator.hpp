@@ -75,4 +75,11 @@ FrameEstimate estimate_frame(const Detection& detection, const cv::Mat& smoothed
                              double pitch_deg, const Intrinsics& camera,
                              const TurbineModel& turbine, const EstimatorParams& params = {});
 
+// The frame's yaw from the gap between the hub and the tower's axis on `range` (none: the gap's
+// sign only) and from the rotor's shape, combined. estimate_frame reads it on the tower's range.
+YawEstimate frame_yaw(const Detection& detection, const FrameEstimate& estimate,
+                      const RangeEstimate& range, double roll_deg, double pitch_deg,
+                      const Intrinsics& camera, const TurbineModel& turbine,
+                      const EstimatorParams& params = {});
+
 }  // namespace turbinenav

@@ -141,7 +141,8 @@ class Navigator {
   void read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera);
   void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
                                  const Intrinsics& work_camera);
-  void range_from_blade_chord(double time_s, const Detection& d, const Intrinsics& work_camera);
+  void range_from_blade_chord(double time_s, const Detection& d, double roll_deg, double pitch_deg,
+                              const Intrinsics& work_camera);
 
   NavigatorParams params_;
   Detector detector_;
