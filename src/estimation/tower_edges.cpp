@@ -90,9 +90,13 @@ double ramp_start(const uchar* p, int cols, int c, int outward, double min_asymm
 // within `inward_px` of x0.
 // `near`: the strongest peak within `inward_px` of x0 (NaN if none), moved past a lit
 // limb's strip on the tower's `side` (-1 its left edge, +1 its right, 0 unknown); `outline`:
-// the outline beyond a strip of tower (NaN if none).
+// the outline beyond a strip of tower (NaN if none). `shaded_limb`: the edge is a pair's
+// shaded one, whose strip, the limb shaded away from the light, is no lighter than the tower
+// inside the edge: a strip `min_step` lighter is background (between the tower and a blade
+// beside it).
 void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side, double inward_px,
-                  double outward_px, const TowerEdgeParams& params, double& near, double& outline) {
+                  double outward_px, bool shaded_limb, const TowerEdgeParams& params,
+                  double& near, double& outline) {
   const double min_gradient = params.min_gradient, outer_frac = params.outer_peak_frac,
                min_step = params.strip_min_step;
   near = outline = NAN;
@@ -130,6 +134,10 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side,
       if (v < needed || v < g(c - 1) || v < g(c + 1)) continue;
       const double strip = outward < 0 ? mean(c + 2, edge - 1) : mean(edge + 1, c - 2);
       const double outside = outward < 0 ? mean(c - 4, c - 2) : mean(c + 2, c + 4);
+      if (shaded_limb) {
+        const double inside = outward < 0 ? mean(edge + 1, edge + 3) : mean(edge - 3, edge - 1);
+        if (!(strip < inside + min_step)) continue;
+      }
       if (std::isfinite(strip) && std::isfinite(outside) && std::abs(strip - outside) >= min_step) {
         outline = refine_peak(p, c);
         break;
@@ -246,7 +254,7 @@ bool turns_from(const EdgeLine& line, const Segment& hough, const TowerEdgeParam
 // `along_b`: the slope the edge should have (NaN: its Hough edge's).
 bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, double width_px,
               double y_from, double y_to, const TowerEdgeParams& p, EdgeLine& line,
-              double along_b = NAN) {
+              double along_b = NAN, bool shaded_limb = false) {
   const double outward_px =
       std::isfinite(width_px) ? std::max(p.search_px, p.outward_widths * width_px) : p.search_px;
   std::array<Peak, kMaxRows> near, outline;
@@ -257,7 +265,7 @@ bool fit_edge(const cv::Mat& img, const Segment& hough, int outward, int side, d
     const int row = static_cast<int>(std::lround(y));
     double near_x, outline_x;
     outline_peak(img, row, x_at_y(hough, static_cast<float>(row)), outward, side, p.search_px,
-                 outward_px, p, near_x, outline_x);
+                 outward_px, shaded_limb, p, near_x, outline_x);
     if (std::isfinite(outline_x)) outline[n_outline++] = {static_cast<double>(row), outline_x};
     if (std::isfinite(near_x)) near[n_near++] = {static_cast<double>(row), near_x};
   }
@@ -359,11 +367,11 @@ bool fit_tower_edges(const cv::Mat& smoothed, const Tower& tower, const TowerEdg
   auto fit_left = [&](double along_b) {
     const int outward = tower.two_edges ? (shaded == -1 ? -1 : 0) : single_side;
     return fit_edge(smoothed, tower.left, outward, tower.two_edges ? -1 : single_side, width,
-                    left_from, left_to, params, edges.left, along_b);
+                    left_from, left_to, params, edges.left, along_b, shaded == -1);
   };
   auto fit_right = [&](double along_b) {
     return fit_edge(smoothed, tower.right, shaded == +1 ? +1 : 0, +1, width, right_from, right_to,
-                    params, edges.right, along_b);
+                    params, edges.right, along_b, shaded == +1);
   };
   if (rows_of(tower.left_rows, left_from, left_to)) fit_left(NAN);
   if (tower.two_edges && rows_of(tower.right_rows, right_from, right_to)) fit_right(NAN);

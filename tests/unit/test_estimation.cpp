@@ -403,6 +403,31 @@ TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {
   EXPECT_NEAR(edges.width_at(180.0), 30.0, 0.5);
 }
 
+// A blade pointing down, parked, seen from 37 deg off the axis (closed-loop flight 38): it
+// hangs parallel to the tower a few pixels left of its shaded limb, as dark as the limb, and
+// the background between them looked like a lit strip of tower beyond a shading ramp. The
+// range read 33 m at 50 m, the blades' chords were learned from it, and the UAV arrived at
+// 41 m. A shaded limb is no lighter than the tower inside its edge: that strip is background.
+TEST(Estimation, TheGapBetweenAShadedLimbAndAParallelBladeIsNotTower) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(117));
+  cv::rectangle(grey, cv::Rect(82, 100, 18, 170), cv::Scalar(79), cv::FILLED);  // the blade
+  for (int y = 100; y < 270; ++y) {  // the tower: its left limb shaded, ramping up to lit
+    uchar* row = grey.ptr<uchar>(y);
+    for (int x = 110; x < 133; ++x)
+      row[x] = static_cast<uchar>(x < 124 ? 78 : 78 + (x - 123) * 11);
+  }
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  const Tower tower = two_edge_tower(109.5f, 132.5f, 100.f);
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 109.5, 0.5);
+  EXPECT_NEAR(edges.width_at(180.0), 23.0, 0.8);
+  // Without the blade that background is just background: the edge is the same.
+  cv::rectangle(grey, cv::Rect(80, 100, 22, 170), cv::Scalar(117), cv::FILLED);
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 109.5, 0.5);
+}
+
 // A pair of edges 8 px apart under a rotor whose blades are 40 px wide is not the tower (a
 // shading line and one limb, say): its range would read five times long.
 TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
