@@ -180,9 +180,9 @@ YawEstimate frame_yaw(const Detection& d, const FrameEstimate& e, const RangeEst
                                  range.sigma_m, camera, turbine);
   // The shape gives |psi|; its sign is the gap's, which needs no range.
   if (e.blade_count == 3 && std::isfinite(yaw.delta_px) && yaw.delta_px != 0.0) {
-    const RotorShapeYaw shape = yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg,
-                                                     camera, e.blade_sigma_deg,
-                                                     yaw.delta_px > 0 ? 1 : -1);
+    const RotorShapeYaw shape =
+        yaw_from_rotor_shape(e.blades_deg, d.hub, roll_deg, pitch_deg, camera, e.blade_sigma_deg,
+                             yaw.delta_px > 0 ? 1 : -1);
     yaw = combine_yaw(yaw, shape, e.blade_sigma_deg, params);
   }
   return yaw;

@@ -95,8 +95,8 @@ double ramp_start(const uchar* p, int cols, int c, int outward, double min_asymm
 // inside the edge: a strip `min_step` lighter is background (between the tower and a blade
 // beside it).
 void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side, double inward_px,
-                  double outward_px, bool shaded_limb, const TowerEdgeParams& params,
-                  double& near, double& outline) {
+                  double outward_px, bool shaded_limb, const TowerEdgeParams& params, double& near,
+                  double& outline) {
   const double min_gradient = params.min_gradient, outer_frac = params.outer_peak_frac,
                min_step = params.strip_min_step;
   near = outline = NAN;

@@ -165,12 +165,10 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
   struct Waypoint {
     double t, x, y, z, heading;
   };
-  const Waypoint path[] = {{31.7, -12.759, 43.268, 81.895, 155.73},
-                           {40.0, -7.782, 45.079, 81.838, 164.15},
-                           {50.0, 4.639, 46.792, 81.734, 178.65},
-                           {56.0, 11.006, 46.185, 81.432, 187.60},
-                           {60.0, 12.984, 45.907, 81.358, 191.57},
-                           {63.7, 13.655, 44.751, 81.717, 194.98}};
+  const Waypoint path[] = {
+      {31.7, -12.759, 43.268, 81.895, 155.73}, {40.0, -7.782, 45.079, 81.838, 164.15},
+      {50.0, 4.639, 46.792, 81.734, 178.65},   {56.0, 11.006, 46.185, 81.432, 187.60},
+      {60.0, 12.984, 45.907, 81.358, 191.57},  {63.7, 13.655, 44.751, 81.717, 194.98}};
   NavigatorParams p;
   p.turbine = flight.scene.turbine.data_sheet();
   Navigator navigator(p);
@@ -181,8 +179,8 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
     for (double t = a.t; t < b.t - 1e-9; t += 0.1) {
       const double s = (t - a.t) / (b.t - a.t);
       SceneSpec spec = flight.scene;
-      spec.pose.position = Eigen::Vector3d(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y),
-                                           a.z + s * (b.z - a.z));
+      spec.pose.position =
+          Eigen::Vector3d(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z));
       spec.pose.heading_deg = a.heading + s * (b.heading - a.heading);
       spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
       spec.seed = static_cast<uint64_t>(t * 10.0);
@@ -194,14 +192,15 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
       ++refused;
       if (!e.yaw.ok()) continue;
       ++yaws;
-      gap_yaws += e.yaw.source == YawEstimate::Source::kGap ||
-                  e.yaw.source == YawEstimate::Source::kBoth;
+      gap_yaws +=
+          e.yaw.source == YawEstimate::Source::kGap || e.yaw.source == YawEstimate::Source::kBoth;
       worst_deg = std::max(worst_deg, std::abs(e.yaw.yaw_deg - r.truth.yaw_deg));
     }
   }
-  std::printf("%d frames' tower ranges refused, %d yaws on them (%d from the gap), worst %.1f deg "
-              "off\n",
-              refused, yaws, gap_yaws, worst_deg);
+  std::printf(
+      "%d frames' tower ranges refused, %d yaws on them (%d from the gap), worst %.1f deg "
+      "off\n",
+      refused, yaws, gap_yaws, worst_deg);
   ASSERT_GE(refused, 10);
   EXPECT_EQ(gap_yaws, 0);
   EXPECT_LE(worst_deg, 4.0);
