@@ -160,7 +160,8 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
   // Closed-loop flight 43 orbiting toward the rotor's axis 45 m out: from 56 s on the pair of
   // edges taken for the tower is a blade's edge with the tower's, its range (35-37 m) refused
   // by the chords learned before (44 m). Its axis put the gap yaw at -4 deg for a true -13, and
-  // the UAV arrived on it, 12.7 deg off.
+  // the UAV arrived on it, 12.7 deg off. Replayed at 5 Hz (the flight's half): the same
+  // refusals at half the cost (under the sanitizers a 10 Hz replay took 100 s).
   const LoopFlight flight = random_loop_flights(44)[43];
   struct Waypoint {
     double t, x, y, z, heading;
@@ -176,7 +177,7 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
   double worst_deg = 0.0;
   for (size_t w = 0; w + 1 < std::size(path); ++w) {
     const Waypoint &a = path[w], &b = path[w + 1];
-    for (double t = a.t; t < b.t - 1e-9; t += 0.1) {
+    for (double t = a.t; t < b.t - 1e-9; t += 0.2) {
       const double s = (t - a.t) / (b.t - a.t);
       SceneSpec spec = flight.scene;
       spec.pose.position =
