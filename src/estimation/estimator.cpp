@@ -112,6 +112,16 @@ double widest_solid_chord_px(const Detection& d) {
   return widest;
 }
 
+// Degrees between the fitted pair's axis and the world's vertical at the middle of its rows.
+double axis_lean_off_deg(const TowerEdges& edges, double roll_deg, double pitch_deg,
+                         const Intrinsics& camera) {
+  const double y = 0.5 * (edges.y_from + edges.y_to);
+  const Camera level(camera, Pose{Eigen::Vector3d::Zero(), 0.0, pitch_deg, roll_deg});
+  const double vertical = level.vertical_lean(edges.axis_at(y), y);
+  const double axis = 0.5 * (edges.left.b + edges.right.b);
+  return std::abs(rad2deg(std::atan(axis) - std::atan(vertical)));
+}
+
 }  // namespace
 
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
@@ -158,7 +168,9 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
   if (e.range.ok() && d.found) {
     const double chord = widest_solid_chord_px(d);
     const char* wrong = nullptr;
-    if (chord > params.max_chord_to_tower * e.range.width_at_top_px)
+    if (axis_lean_off_deg(e.tower_edges, roll_deg, pitch_deg, camera) > params.max_axis_lean_deg)
+      wrong = "leaning-pair";
+    else if (chord > params.max_chord_to_tower * e.range.width_at_top_px)
       wrong = "narrower-than-blades";
     else if ((chord > 0.0 && chord < params.min_chord_to_tower * e.range.width_at_top_px &&
               std::abs(e.range.taper_excess) > params.max_taper_excess) ||

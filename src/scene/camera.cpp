@@ -71,4 +71,13 @@ Eigen::Vector3d Camera::ray(double u, double v) const {
   return (r_cw_.transpose() * c).normalized();
 }
 
+double Camera::vertical_lean(double u, double v) const {
+  // A point P + t up projects to x = fx X / Z + cx: dx/dt = fx (up_x - X/Z up_z) / Z, and
+  // likewise for y.
+  const Eigen::Vector3d up = r_cw_.col(2);
+  const double dx = k_.fx * (up.x() - (u - k_.cx) / k_.fx * up.z());
+  const double dy = k_.fy * (up.y() - (v - k_.cy) / k_.fy * up.z());
+  return dx / dy;
+}
+
 }  // namespace turbinenav

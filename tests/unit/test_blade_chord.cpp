@@ -159,8 +159,9 @@ TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {
 TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
   // Closed-loop flight 43 orbiting toward the rotor's axis 45 m out: from 56 s on the pair of
   // edges taken for the tower is a blade's edge with the tower's, its range (35-37 m) refused
-  // by the chords learned before (44 m). Its axis put the gap yaw at -4 deg for a true -13, and
-  // the UAV arrived on it, 12.7 deg off. Replayed at 5 Hz (the flight's half): the same
+  // by the chords learned before (44 m), and its axis leaning off the vertical (refused for
+  // that first since). Its axis put the gap yaw at -4 deg for a true -13, and the UAV arrived
+  // on it, 12.7 deg off. Replayed at 5 Hz (the flight's half): the same
   // refusals at half the cost (under the sanitizers a 10 Hz replay took 100 s).
   const LoopFlight flight = random_loop_flights(44)[43];
   struct Waypoint {
@@ -189,7 +190,9 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
       navigator.process(r.grey, t, 0.0, 0.0, spec.intrinsics);
       if (t < 56.0) continue;
       const FrameEstimate& e = navigator.estimate();
-      if (std::strcmp(e.range.reason, "tower-chords-disagree") != 0) continue;
+      if (std::strcmp(e.range.reason, "tower-chords-disagree") != 0 &&
+          std::strcmp(e.range.reason, "leaning-pair") != 0)
+        continue;
       ++refused;
       if (!e.yaw.ok()) continue;
       ++yaws;

@@ -76,3 +76,27 @@ TEST(Camera, SupersampledPixelsLandOnTheCoarsePixelCentres) {
   EXPECT_NEAR(b.x(), 4.0 * a.x() + 1.5, 1e-9);
   EXPECT_NEAR(b.y(), 4.0 * a.y() + 1.5, 1e-9);
 }
+
+TEST(Camera, VerticalLeanIsTheSlopeOfAWorldVerticalsImage) {
+  Pose pose;
+  pose.heading_deg = 30.0;
+  pose.pitch_deg = 15.0;
+  pose.roll_deg = 3.0;
+  const Camera cam(Intrinsics::from_hfov(480, 270, 60.0), pose);
+  // A vertical line 40 m out and to the right: its image between two heights a metre apart.
+  const Eigen::Vector3d base = cam.ray(400.0, 200.0) * 40.0;
+  Eigen::Vector2d a, b;
+  ASSERT_TRUE(cam.project(base, a));
+  ASSERT_TRUE(cam.project(base + Eigen::Vector3d(0.0, 0.0, 1.0), b));
+  const double slope = (b.x() - a.x()) / (b.y() - a.y());
+  EXPECT_NEAR(cam.vertical_lean(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())), slope, 1e-3);
+  // Level and unrolled, every vertical is upright in the image.
+  const Camera level(Intrinsics::from_hfov(480, 270, 60.0), Pose{});
+  EXPECT_NEAR(level.vertical_lean(30.0, 250.0), 0.0, 1e-12);
+  // Rolled right side down the world turns counter-clockwise: a vertical's top lies left of its
+  // foot, x grows down the image.
+  Pose rolled;
+  rolled.roll_deg = 5.0;
+  const Camera roll(Intrinsics::from_hfov(480, 270, 60.0), rolled);
+  EXPECT_NEAR(roll.vertical_lean(239.5, 134.5), std::tan(deg2rad(5.0)), 1e-9);
+}

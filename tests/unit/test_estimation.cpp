@@ -449,23 +449,26 @@ TEST(Estimation, ATowerFarNarrowerThanTheBladesHasNoRange) {
 // tower's edges: the pair is wider than the blades' chord, and its width grows down the rows
 // faster than the tower's taper (flight 28 of the closed loop backed away to 60 m on it).
 TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
-  auto detection = [](float right_top, float right_bottom, double chord_px) {
+  auto detection = [](float left_bottom, float right_top, float right_bottom, double chord_px) {
     Tower tower = two_edge_tower(100.f, right_bottom, 100.f);
+    tower.left = {{left_bottom, 269.f}, {100.f, 100.f}};
     tower.right = {{right_bottom, 269.f}, {right_top, 100.f}};
     return rotor_over(tower, {125.f, 92.f}, chord_px);
   };
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const TurbineModel turbine;
+  // Both edges lean out, so the pair's axis stays vertical (a leaning one is refused below).
   cv::Mat paired(270, 480, CV_8UC1, cv::Scalar(90));
-  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {160, 269}, {100, 269}};
+  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {153, 269}, {92, 269}};
   cv::fillConvexPoly(paired, silhouette, cv::Scalar(170));
   cv::GaussianBlur(paired, paired, cv::Size(5, 5), 1.0);
   // Blades of 36 px under a 45 px "tower" whose width grows 0.09 px a row (the taper's 0.02).
-  FrameEstimate e = estimate_frame(detection(145.f, 160.f, 36.0), paired, 0.0, 0.0, k, turbine);
+  FrameEstimate e =
+      estimate_frame(detection(92.f, 145.f, 153.f, 36.0), paired, 0.0, 0.0, k, turbine);
   EXPECT_GT(range_from_tower(e.tower_edges, 100.0, 0.0, k, turbine).taper_excess, 0.05);
   EXPECT_STREQ(e.range.reason, "blade-edge-in-pair");
   // Blades as wide as it: a pair that widens so may still be the tower, bent by a hill.
-  e = estimate_frame(detection(145.f, 160.f, 52.0), paired, 0.0, 0.0, k, turbine);
+  e = estimate_frame(detection(92.f, 145.f, 153.f, 52.0), paired, 0.0, 0.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
   // As wide as before, but tapering as a tower does: measured.
   cv::Mat tower(270, 480, CV_8UC1, cv::Scalar(90));
@@ -477,9 +480,30 @@ TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
     pixels.emplace_back(cvRound(q.x), cvRound(q.y));
   cv::fillConvexPoly(tower, pixels, cv::Scalar(170));
   cv::GaussianBlur(tower, tower, cv::Size(5, 5), 1.0);
-  e = estimate_frame(detection(145.f, bottom, 36.0), tower, 0.0, 0.0, k, turbine);
+  e = estimate_frame(detection(100.f, 145.f, bottom, 36.0), tower, 0.0, 0.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
   EXPECT_LT(std::abs(e.range.taper_excess), 0.03);
+}
+
+// A tower's axis follows the world's vertical: a pair of edges leaning off it is a blade's
+// edge, a shading line or a lattice leg with the tower's, whatever its width.
+TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const TurbineModel turbine;
+  // Left edge upright, right one leaning out 3.4 deg: the axis leans 1.7 deg.
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {155, 269}, {100, 269}};
+  cv::fillConvexPoly(grey, silhouette, cv::Scalar(170));
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  Tower tower = two_edge_tower(100.f, 155.f, 100.f);
+  tower.right = {{155.f, 269.f}, {145.f, 100.f}};
+  // Blades as wide as the pair, so that only its lean can refuse it.
+  const Detection d = rotor_over(tower, {125.f, 92.f}, 52.0);
+  FrameEstimate e = estimate_frame(d, grey, 0.0, 0.0, k, turbine);
+  EXPECT_STREQ(e.range.reason, "leaning-pair");
+  // Looking down 6 deg, a world vertical there leans just so in the image: a tower.
+  e = estimate_frame(d, grey, 0.0, -6.0, k, turbine);
+  EXPECT_TRUE(e.range.ok()) << e.range.reason;
 }
 
 TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {

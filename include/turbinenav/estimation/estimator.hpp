@@ -68,6 +68,13 @@ struct EstimatorParams {
   // read: they are measured at the wrong pair's scale, as wide as it. The tower's own pairs
   // reach 0.034 in 99 of 100 frames over 20 closed-loop flights, 0.071 at most.
   double max_taper_excess_any_chord = 0.08;
+  // A tower stands vertical: its axis follows the image of the world's vertical there (the
+  // camera's roll and the perspective of its pitch). On 400 varied rendered views the pairs
+  // that read the range within 5 % lean 0.05 deg off it (median), 0.6 at the 99th percentile;
+  // those over 10 % off, 0.46 (median). A pair leaning farther is a blade's edge, a shading line
+  // or a lattice leg with the tower's. The camera's attitude error adds to the lean: an IMU
+  // worse than a few tenths of a degree needs more.
+  double max_axis_lean_deg = 0.8;
 };
 
 // Roll and pitch: the camera's attitude, degrees (right side down, up positive).

@@ -59,6 +59,9 @@ class Camera {
   bool project(const Eigen::Vector3d& world, Eigen::Vector2d& pixel) const;
   // Unit viewing ray of a pixel, in the world frame.
   Eigen::Vector3d ray(double u, double v) const;
+  // Columns per row along the image of a world-vertical line through pixel (u, v): what a
+  // tower's axis leans by there, from the camera's roll and the perspective its pitch gives.
+  double vertical_lean(double u, double v) const;
 
   const Eigen::Matrix3d& world_to_camera() const { return r_cw_; }
 
