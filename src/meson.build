@@ -4,6 +4,7 @@ core_sources = files(
   'scene/ground_truth.cpp',
   'scene/lighting.cpp',
   'scene/noise_texture.cpp',
+  'scene/raster.cpp',
   'scene/renderer.cpp',
   'scene/scenario.cpp',
   'scene/structures_mesh.cpp',

@@ -11,6 +11,7 @@
 #include "noise_texture.hpp"
 #include "structures_mesh.hpp"
 #include "turbine_mesh.hpp"
+#include "turbinenav/scene/raster.hpp"
 #include "uav_parts.hpp"
 
 namespace turbinenav {
@@ -20,7 +21,6 @@ namespace {
 using scene::Polygon2;
 using scene::Polygon3;
 
-constexpr int kShift = 8;  // sub-pixel bits of cv::fillPoly
 constexpr double kNear = 0.05;
 
 // Sutherland-Hodgman against one half-plane, given by a signed distance.
@@ -49,12 +49,11 @@ struct SceneRenderer::Impl {
   std::unique_ptr<scene::NoiseTexture> texture;
   std::vector<Polygon3> polys;
   std::vector<Polygon2> overlays;
-  std::vector<cv::Point> fixed;
   cv::Mat fine_colour, fine_alpha;  // supersampled layer of everything but the background
   cv::Mat colour, alpha, background, frame;
 
   void fill(const Eigen::Vector2d* pts, int n, const Eigen::Vector3f& rgb) {
-    // Clip to a guard band so that fixed-point coordinates stay small.
+    // Clip to a guard band so that the raster's rows and columns stay well inside an int.
     const double w = fine_colour.cols, h = fine_colour.rows;
     std::array<Eigen::Vector2d, 16> a, b;
     std::copy(pts, pts + n, a.begin());
@@ -63,16 +62,9 @@ struct SceneRenderer::Impl {
     n = clip_half(a.data(), n, b.data(), [&](const Eigen::Vector2d& p) { return p.y() + h; });
     n = clip_half(b.data(), n, a.data(), [&](const Eigen::Vector2d& p) { return 2 * h - p.y(); });
     if (n < 3) return;
-    fixed.resize(n);
-    for (int i = 0; i < n; ++i) {
-      fixed[i] = cv::Point(static_cast<int>(std::lround(a[i].x() * (1 << kShift))),
-                           static_cast<int>(std::lround(a[i].y() * (1 << kShift))));
-    }
-    const cv::Point* p = fixed.data();
-    const int count = n;
-    cv::fillPoly(fine_colour, &p, &count, 1, cv::Scalar(rgb.z(), rgb.y(), rgb.x()), cv::LINE_8,
-                 kShift);
-    cv::fillPoly(fine_alpha, &p, &count, 1, cv::Scalar(255), cv::LINE_8, kShift);
+    const cv::Vec3b bgr(cv::saturate_cast<uchar>(rgb.z()), cv::saturate_cast<uchar>(rgb.y()),
+                        cv::saturate_cast<uchar>(rgb.x()));
+    scene::fill_polygon(a.data(), n, bgr, fine_colour, fine_alpha);
   }
 
   void draw(const Camera& cam, const Polygon3& poly) {

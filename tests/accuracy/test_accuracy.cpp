@@ -59,12 +59,13 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
               detect_ms / frames);
   const auto all = table.row("all");
   // The rotor checks (a blade near up, two blades seen as solid bodies, their
-  // chords alike) refuse wrong hubs, not right ones: 153 within 5 px and 24 farther
-  // off today; 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
+  // chords alike) refuse wrong hubs, not right ones: 162 within 5 px and 20 farther
+  // off today (153 and 24 while the renderer drew every polygon half a fine pixel too
+  // big); 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
   // before the blade bodies were required, 147 and 70 before the first checks. So
   // the rate found counts wrong hubs too: precision is guarded, not it.
-  EXPECT_GE(within_5px, 148);
-  EXPECT_LE(found - within_5px, 27);
+  EXPECT_GE(within_5px, 157);
+  EXPECT_LE(found - within_5px, 24);
   EXPECT_LE(all.median, 3.0);
 }
 
@@ -118,9 +119,10 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   // Issue 3's targets are medians of 5 % and 3 degrees. The gap alone gives
   // 2.93 degrees here; with the rotor's shape 1.92 (1.61 and 2.06 on seeds 99 and 2027).
   EXPECT_LE(range_median, 5.0);
-  // Wrong widths are the danger (a long reading flies the UAV too close): 72 of 91 readings
-  // within 10 % today, 60 before a lit limb's outline and a leaning outline were told apart.
-  EXPECT_GE(within_10, 68);
+  // Wrong widths are the danger (a long reading flies the UAV too close): 82 of 93 readings
+  // within 10 % today, 60 of 91 before a lit limb's outline and a leaning outline were told
+  // apart.
+  EXPECT_GE(within_10, 76);
   EXPECT_LE(yaw_median, 2.5);
   EXPECT_GE(by_source[3], by_source[1]);
   EXPECT_GE(signs_right, 0.9 * signs);

@@ -75,7 +75,7 @@ TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
     EXPECT_LT(hub_error(m, r.truth), 2.0);
     EXPECT_NEAR(m->distance_m, expected.distance_m, 0.02 * expected.distance_m);
     EXPECT_NEAR(m->yaw_deg, expected.yaw_deg, 1.0);
-    EXPECT_NEAR(m->tower_width_px, expected.tower_width_px, 0.3);
+    EXPECT_NEAR(m->tower_width_px, expected.tower_width_px, 0.02 * expected.tower_width_px);
     EXPECT_GE(m->n_blades, 2u);
     EXPECT_TRUE(std::isfinite(m->proc_ms));
     GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, 0);

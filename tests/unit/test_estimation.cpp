@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include <opencv2/imgproc.hpp>
 
@@ -485,8 +486,9 @@ TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
   EXPECT_LT(std::abs(e.range.taper_excess), 0.03);
 }
 
-// A tower's axis follows the world's vertical: a pair of edges leaning off it is a blade's
-// edge, a shading line or a lattice leg with the tower's, whatever its width.
+// Structures seed 5, view 17: a distant lattice mast's legs, 7 px apart, taken for a tower
+// 115 m away under a pylon's cross-arms, lean 1 deg off the vertical the camera's 19 deg pitch
+// gives there. A tower's axis follows the world's vertical; one leaning off it is no tower.
 TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const TurbineModel turbine;
@@ -504,6 +506,18 @@ TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
   // Looking down 6 deg, a world vertical there leans just so in the image: a tower.
   e = estimate_frame(d, grey, 0.0, -6.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
+  // And in the rendered structures scene the mast is refused, so no move is made on it.
+  std::mt19937_64 rng(5);
+  SceneSpec view;
+  for (int i = 0; i <= 17; ++i)
+    view = random_structures_view(rng, k);
+  const auto r = render(view);
+  Detector detector;
+  const Detection& mast = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(mast.found && mast.tower()) << "the scene no longer shows the case";
+  e = estimate_frame(mast, detector.edge_detector().smoothed(), view.pose.roll_deg,
+                     view.pose.pitch_deg, k, turbine);
+  EXPECT_STREQ(e.range.reason, "leaning-pair");
 }
 
 TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
@@ -559,7 +573,9 @@ TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
           estimate_frame(d, smoothed, 0.0, s.pose.pitch_deg, s.intrinsics, model);
       if (!e.tower_edges.ok() || e.blade_count != 3) continue;
       ++views;
-      const double top = d.tower()->top.y;
+      // The tower's top as estimate_frame takes it: not above the nacelle's underside.
+      const double top = std::max<double>(
+          d.tower()->top.y, d.hub.y + EstimatorParams{}.tower_top_below_hub_widths * d.scale_px);
       TowerEdges one = e.tower_edges;
       const bool hub_right = d.hub.x > one.axis_at(top);
       (hub_right ? one.right : one.left) = EdgeLine{};
@@ -570,10 +586,14 @@ TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
       // Near the rotor axis, and at times beyond 50 m, the shape is too blunt to say where.
       const double max_sigma = OtherEdgeParams{}.max_shape_sigma_deg;
       sharp += shapes[0].sigma_deg <= max_sigma || shapes[1].sigma_deg <= max_sigma ? 1 : 0;
+      // Fitted as estimate_frame fits the tower's edges: on the taper, below the hub.
+      TowerEdgeParams fit;
+      fit.taper = model.taper();
+      fit.min_top_y = top;
       TowerEdges found;
       if (find_other_tower_edge(smoothed, one, 0, top, d.hub, e.hub_sigma_px, shapes,
-                                s.pose.pitch_deg, s.intrinsics, model, TowerEdgeParams{},
-                                OtherEdgeParams{}, found)) {
+                                s.pose.pitch_deg, s.intrinsics, model, fit, OtherEdgeParams{},
+                                found)) {
         ++completed;
         const RangeEstimate r = range_from_tower(found, top, s.pose.pitch_deg, s.intrinsics, model);
         ASSERT_TRUE(r.ok());

@@ -40,7 +40,9 @@ TEST(Lines, TowerEdgesBecomeLongNearVerticalSegments) {
     float covered = 0.f;
     for (const Segment& s : out) {
       if (undirected_between_deg(undirected_deg(s), 0.0) > 5.0) continue;
-      if (std::abs(x_at_y(s, row) - truth) < 1.5f) covered += s.length();
+      // The right limb is shaded: its steepest gradient lies 1.7 px inside the outline, where
+      // the shading meets the sky's level (the sub-pixel fit finds the outline, not Hough).
+      if (std::abs(x_at_y(s, row) - truth) < 2.0f) covered += s.length();
     }
     EXPECT_GT(covered, 60.f) << "edge at x=" << truth;
   }

@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include "rendered.hpp"
+#include "turbinenav/scene/raster.hpp"
 #include "turbinenav/scene/scenario.hpp"
 
 using namespace turbinenav;
@@ -25,6 +29,31 @@ double halfway_crossing(const cv::Mat& grey, int row, double guess, int reach) {
     if ((a < 0) != (b < 0)) return x + a / (a - b);
   }
   return NAN;
+}
+
+// How far outside its truth the drawn tower's outline lies, median over the rows of `r` where
+// the tower stands on a flat background (crossings found halfway between the levels 5-6 px
+// either side of the truth).
+std::vector<double> outline_outward_offsets(const test::Rendered& r) {
+  std::vector<double> out;
+  const cv::Mat& g = r.grey;
+  for (int y = 0; y < g.rows; ++y) {
+    const double width = r.truth.tower_right_x[y] - r.truth.tower_left_x[y];
+    if (!(width >= 14.0)) continue;
+    for (int outward : {-1, 1}) {
+      const double truth = outward < 0 ? r.truth.tower_left_x[y] : r.truth.tower_right_x[y];
+      if (truth < 10.0 || truth > g.cols - 10.0) continue;
+      const int x = static_cast<int>(std::lround(truth));
+      auto at = [&](int dx) { return static_cast<double>(g.at<uchar>(y, x + dx * outward)); };
+      const double outside = 0.5 * (at(5) + at(6)), inside = 0.5 * (at(-5) + at(-6));
+      if (std::abs(outside - inside) < 25.0 || std::abs(at(4) - outside) > 3.0 ||
+          std::abs(at(-4) - inside) > 3.0)
+        continue;
+      const double crossing = halfway_crossing(g, y, truth, 5);
+      if (std::isfinite(crossing)) out.push_back((crossing - truth) * outward);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -160,4 +189,79 @@ TEST(Scene, ApproachSequenceClosesInOnTheAxis) {
   EXPECT_NEAR(last.yaw_deg, 0.0, 1.0);
   for (const auto& s : seq)
     EXPECT_TRUE(compute_ground_truth(s).hub_in_view);
+}
+
+TEST(Raster, APolygonCoversThePixelsWhoseCentresItHolds) {
+  cv::Mat colour(30, 30, CV_8UC3, cv::Scalar::all(0)), alpha(30, 30, CV_8UC1, cv::Scalar(0));
+  const Eigen::Vector2d square[4] = {{10.0, 5.25}, {20.0, 5.25}, {20.0, 15.25}, {10.0, 15.25}};
+  scene::fill_polygon(square, 4, cv::Vec3b(1, 2, 3), colour, alpha);
+  // Columns 10-19 and rows 6-15: ten each, as many as the square is wide and high
+  // (cv::fillPoly fills eleven).
+  EXPECT_EQ(cv::countNonZero(alpha), 100);
+  EXPECT_EQ(alpha.at<uchar>(6, 10), 255);
+  EXPECT_EQ(alpha.at<uchar>(15, 19), 255);
+  EXPECT_EQ(alpha.at<uchar>(5, 10), 0);
+  EXPECT_EQ(alpha.at<uchar>(6, 20), 0);
+  EXPECT_EQ(colour.at<cv::Vec3b>(10, 15), cv::Vec3b(1, 2, 3));
+}
+
+TEST(Raster, PolygonsSharingEdgesTileWithoutGapsOrOverlaps) {
+  // A mesh of quads and triangles on jittered vertices, each filled on its own.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-4.0, 4.0);
+  constexpr int kCells = 8, kStep = 20;
+  Eigen::Vector2d v[kCells + 1][kCells + 1];
+  for (int i = 0; i <= kCells; ++i)
+    for (int j = 0; j <= kCells; ++j)
+      v[i][j] = Eigen::Vector2d(10.0 + j * kStep + jitter(rng), 10.0 + i * kStep + jitter(rng));
+  const cv::Size size(200, 200);
+  cv::Mat covered(size, CV_32SC1, cv::Scalar(0)), colour(size, CV_8UC3), alpha(size, CV_8UC1);
+  auto fill = [&](std::vector<Eigen::Vector2d> pts) {
+    alpha.setTo(0);
+    scene::fill_polygon(pts.data(), static_cast<int>(pts.size()), cv::Vec3b(255, 255, 255), colour,
+                        alpha);
+    cv::Mat one;
+    alpha.convertTo(one, CV_32SC1, 1.0 / 255.0);
+    covered += one;
+  };
+  for (int i = 0; i < kCells; ++i)
+    for (int j = 0; j < kCells; ++j) {
+      if ((i + j) % 2) {
+        fill({v[i][j], v[i][j + 1], v[i + 1][j + 1], v[i + 1][j]});
+      } else {  // two triangles, the diagonal shared
+        fill({v[i][j], v[i][j + 1], v[i + 1][j + 1]});
+        fill({v[i][j], v[i + 1][j + 1], v[i + 1][j]});
+      }
+    }
+  // Inside the mesh's jittered border every pixel is covered exactly once.
+  const cv::Rect inner(16, 16, kCells * kStep - 12, kCells * kStep - 12);
+  double lo, hi;
+  cv::minMaxLoc(covered(inner), &lo, &hi);
+  EXPECT_EQ(lo, 1.0);
+  EXPECT_EQ(hi, 1.0);
+}
+
+TEST(Scene, DrawnOutlinesAreCentredOnTheirTruthAtAnySupersampling) {
+  // Half a fine pixel of error along every silhouette shows as 0.5 / s output pixels: 0.12 at
+  // the renderer's usual 4x, 0.25 at 2x. Drawn by pixel centres the outline sits 0.11 fine
+  // pixels inside its truth at both (cv::fillPoly's: 0.40 outside); the crossing's level, read
+  // 5 px either side, carries the shading near the limb.
+  for (int supersample : {2, 4}) {
+    std::mt19937_64 rng(4242);
+    const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+    std::vector<double> offsets;
+    for (int view = 0; view < 60; ++view) {
+      SceneSpec s = random_view(rng, k);
+      s.sensor.supersample = supersample;
+      s.sensor.blur_sigma = 0.0;
+      s.sensor.motion_blur_px = 0.0;
+      s.sensor.noise_sigma = 0.0;
+      const auto o = outline_outward_offsets(render(s));
+      offsets.insert(offsets.end(), o.begin(), o.end());
+    }
+    ASSERT_GE(offsets.size(), 500u);
+    std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
+    EXPECT_LT(std::abs(offsets[offsets.size() / 2]) * supersample, 0.15)
+        << supersample << "x supersampling";
+  }
 }

@@ -50,8 +50,9 @@ TEST(Tower, FindsAxisWidthAndTopOfTheTower) {
   const int row = 220;
   const double truth_axis = 0.5 * (r.truth.tower_left_x[row] + r.truth.tower_right_x[row]);
   const double truth_width = r.truth.tower_right_x[row] - r.truth.tower_left_x[row];
+  // Pixel edges: the shaded right limb's steepest gradient is 1.7 px inside its outline.
   EXPECT_NEAR(t.axis_x_at(row), truth_axis, 1.5);
-  EXPECT_NEAR(t.width_at(row), truth_width, 2.0);
+  EXPECT_NEAR(t.width_at(row), truth_width, 2.5);
   // The first hub guess: the tower's visible top, at most a tower width off
   // (the nacelle's edges can carry it a little higher).
   EXPECT_NEAR(t.top.y, r.truth.tower_top_px.y(), truth_width);
