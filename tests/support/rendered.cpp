@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <opencv2/imgproc.hpp>
 
@@ -28,6 +29,14 @@ SceneSpec easy_view(double distance_m, double yaw_deg, double phase_deg) {
   const double pitch = -std::atan(0.1 * s.intrinsics.height / s.intrinsics.fy) * 180.0 / kPi;
   s.pose = pose_facing_hub(s.turbine, distance_m, yaw_deg, 0.0, 0.0, pitch, 0.0);
   return s;
+}
+
+SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k) {
+  std::mt19937_64 rng(seed);
+  SceneSpec view;
+  for (int i = 0; i <= index; ++i)
+    view = random_structures_view(rng, k);
+  return view;
 }
 
 double hub_error(const Detection& d, const GroundTruth& truth) {

@@ -1,6 +1,8 @@
 // A rendered frame with its ground truth, the shared fixture of the tests.
 #pragma once
 
+#include <cstdint>
+
 #include <opencv2/core.hpp>
 
 #include "turbinenav/scene/renderer.hpp"
@@ -22,6 +24,9 @@ Rendered render(const SceneSpec& spec);
 // A clear, calm view: 480x270, the rotor centre a little above the frame's
 // centre, the given distance and relative yaw.
 SceneSpec easy_view(double distance_m = 45.0, double yaw_deg = 10.0, double phase_deg = 20.0);
+
+// The `index`-th view (from 0) random_structures_view draws from `seed`.
+SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k);
 
 // Pixel distance between the detection's hub and the truth (infinity if none).
 double hub_error(const Detection& d, const GroundTruth& truth);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include <opencv2/imgproc.hpp>
 
@@ -77,6 +76,14 @@ TrueGap true_gap(double distance_m, double yaw_deg) {
   g.hub = cv::Point2f(g.truth.hub_px.x(), g.truth.hub_px.y());
   g.model = g.spec.turbine.data_sheet();
   return g;
+}
+
+// A 480x270 grey frame: the convex `outline` at grey 170 on 90, blurred as a lens would.
+cv::Mat drawn_tower(const std::vector<cv::Point>& outline) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
+  cv::fillConvexPoly(grey, outline, cv::Scalar(170));
+  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  return grey;
 }
 
 // A tower whose Hough edges are vertical at columns `left` and `right`, from row `top` down
@@ -459,10 +466,7 @@ TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const TurbineModel turbine;
   // Both edges lean out, so the pair's axis stays vertical (a leaning one is refused below).
-  cv::Mat paired(270, 480, CV_8UC1, cv::Scalar(90));
-  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {153, 269}, {92, 269}};
-  cv::fillConvexPoly(paired, silhouette, cv::Scalar(170));
-  cv::GaussianBlur(paired, paired, cv::Size(5, 5), 1.0);
+  const cv::Mat paired = drawn_tower({{100, 100}, {145, 100}, {153, 269}, {92, 269}});
   // Blades of 36 px under a 45 px "tower" whose width grows 0.09 px a row (the taper's 0.02).
   FrameEstimate e =
       estimate_frame(detection(92.f, 145.f, 153.f, 36.0), paired, 0.0, 0.0, k, turbine);
@@ -472,15 +476,8 @@ TEST(Estimation, ATowerEdgePairedWithABladesIsNoRange) {
   e = estimate_frame(detection(92.f, 145.f, 153.f, 52.0), paired, 0.0, 0.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
   // As wide as before, but tapering as a tower does: measured.
-  cv::Mat tower(270, 480, CV_8UC1, cv::Scalar(90));
   const float bottom = 145.f + static_cast<float>(turbine.taper() * 169.0);
-  const std::vector<cv::Point2f> outline = {
-      {100.f, 100.f}, {145.f, 100.f}, {bottom, 269.f}, {100.f, 269.f}};
-  std::vector<cv::Point> pixels;
-  for (const cv::Point2f& q : outline)
-    pixels.emplace_back(cvRound(q.x), cvRound(q.y));
-  cv::fillConvexPoly(tower, pixels, cv::Scalar(170));
-  cv::GaussianBlur(tower, tower, cv::Size(5, 5), 1.0);
+  const cv::Mat tower = drawn_tower({{100, 100}, {145, 100}, {cvRound(bottom), 269}, {100, 269}});
   e = estimate_frame(detection(100.f, 145.f, bottom, 36.0), tower, 0.0, 0.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
   EXPECT_LT(std::abs(e.range.taper_excess), 0.03);
@@ -493,10 +490,7 @@ TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const TurbineModel turbine;
   // Left edge upright, right one leaning out 3.4 deg: the axis leans 1.7 deg.
-  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
-  const std::vector<cv::Point> silhouette = {{100, 100}, {145, 100}, {155, 269}, {100, 269}};
-  cv::fillConvexPoly(grey, silhouette, cv::Scalar(170));
-  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  const cv::Mat grey = drawn_tower({{100, 100}, {145, 100}, {155, 269}, {100, 269}});
   Tower tower = two_edge_tower(100.f, 155.f, 100.f);
   tower.right = {{155.f, 269.f}, {145.f, 100.f}};
   // Blades as wide as the pair, so that only its lean can refuse it.
@@ -507,10 +501,7 @@ TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
   e = estimate_frame(d, grey, 0.0, -6.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
   // And in the rendered structures scene the mast is refused, so no move is made on it.
-  std::mt19937_64 rng(5);
-  SceneSpec view;
-  for (int i = 0; i <= 17; ++i)
-    view = random_structures_view(rng, k);
+  const SceneSpec view = test::structures_view(5, 17, k);
   const auto r = render(view);
   Detector detector;
   const Detection& mast = detector.detect(r.grey, view.pose.roll_deg);
@@ -541,10 +532,7 @@ TEST(Estimation, EachTowerEdgeIsFittedOnTheRowsItWasSeenOn) {
 // A tower edge is held to its Hough edge's direction (HardCases.ADownBladeCrossingATowerEdge):
 // one that leans as its Hough edge does is fitted as it leans.
 TEST(Estimation, ATowerEdgeLeaningAsItsHoughEdgeIsFittedSo) {
-  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
-  const std::vector<cv::Point> outline = {{100, 100}, {130, 100}, {147, 269}, {100, 269}};
-  cv::fillConvexPoly(grey, outline, cv::Scalar(170));
-  cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.0);
+  const cv::Mat grey = drawn_tower({{100, 100}, {130, 100}, {147, 269}, {100, 269}});
   Tower tower = two_edge_tower(100.f, 130.f, 100.f);
   tower.right = {{147.f, 269.f}, {130.f, 100.f}};
   TowerEdges edges;

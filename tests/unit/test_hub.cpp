@@ -289,10 +289,7 @@ TEST(Hub, NoRotorUnderWhichTheTowerGoesOnFarAboveTheHub) {
   // front of it; a leg, taken for a tower's one edge, rises 3.7 of its assumed widths above
   // the crossing. No blade points up to continue it there: not a tower under a rotor.
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
-  std::mt19937_64 rng(11);
-  SceneSpec view;
-  for (int i = 0; i <= 101; ++i)
-    view = random_structures_view(rng, k);
+  const SceneSpec view = test::structures_view(11, 101, k);
   const auto r = render(view);
   DetectorParams lax;
   lax.max_tower_rise_widths = INFINITY;
