@@ -80,10 +80,13 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  // 0 of 200 scenes and 0 of 1000 frames today, since a tower may not rise far above the hub
-  // (1 and 0 before; 7 and 0 before the body and chord tests, 33 and 72 before two blade bodies
-  // were required, 39 and 143 before session 4); on the series of seeds 1, 2, 3 and 11: 0-5
-  // scenes and no translation (2-6 and 0-6 before). Issue 7 wants none: these only tighten.
+  // 1 of 200 scenes and 0 of 1000 frames today: with polygons drawn by their pixel centres a
+  // distant mast's legs read as a tower here, and a pair leaning off the vertical is refused
+  // (0 and 0 before, since a tower may not rise far above the hub; 1 and 0 before that; 7 and
+  // 0 before the body and chord tests, 33 and 72 before two blade bodies were required, 39 and
+  // 143 before session 4). On seeds 1, 2, 3 and 11: 0-3 scenes, and on seed 1 one scene (view
+  // 197, a building's dark face) translating on 4 frames (0-5 scenes and none before). Issue 7
+  // wants none: these only tighten.
   EXPECT_LE(scenes_with_hub, 1);
   EXPECT_EQ(t.translations, 0);
 }
