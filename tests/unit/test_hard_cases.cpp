@@ -79,29 +79,30 @@ TEST(HardCases, LandingGearIsAFourthFalseBlade) {
 
 TEST(HardCases, HubShadowSplitsOrHidesATowerEdge) {
   // Sun high behind the nacelle and to the side: its shadow falls down the tower.
-  for (double sun_az : {150.0, 210.0}) {
+  auto shadowed = [](double sun_az) {
     SceneSpec s = easy_view(32.0, 5.0, 30.0);
     s.world.sun_azimuth_deg = sun_az;
     s.world.sun_elevation_deg = 60.0;
-    const auto r = render(s);
-    Detector detector;
-    const Detection& first = detector.detect(r.grey, s.pose.roll_deg);
-    if (sun_az == 150.0) {
-      // 0.12 tower widths at 32 m: the left blade is lost against the sky and the hub comes
-      // from the upper and lower blades' axes alone (3.4 px; the lines' crossing gave 2.5).
-      EXPECT_LT(hub_error(first, r.truth), 4.0) << to_string(first.failure);
-      continue;
-    }
-    // Sun 210: the shaded right edge is one clean column of edge pixels over 68 rows, but
-    // probabilistic Hough walks it on a slant and keeps 37 of them, too short for a tower's
-    // edge; with one edge the first frame guesses the tower's width (8 % of the frame's
-    // height, 22 px for 32) and its blade stations, and the hub is 7 px off. The track then
-    // carries the width: on the next frame the hub is found within 4 px of the truth.
-    ASSERT_TRUE(first.found) << to_string(first.failure);
-    const Detection& tracked = detector.detect(
-        r.grey, s.pose.roll_deg, track_hint(r, cv::Rect(0, 0, 480, 270), false, {2.f, 1.f}, 1.0));
-    EXPECT_LT(hub_error(tracked, r.truth), 4.0) << to_string(tracked.failure);
-  }
+    return render(s);
+  };
+  // Sun 150: 0.12 tower widths at 32 m. The left blade is lost against the sky and the hub
+  // comes from the upper and lower blades' axes alone (3.4 px; the lines' crossing gave 2.5).
+  const auto left_lit = shadowed(150.0);
+  const Detection& d = detect(left_lit);
+  EXPECT_LT(hub_error(d, left_lit.truth), 4.0) << to_string(d.failure);
+  // Sun 210: the shaded right edge is one clean column of edge pixels over 68 rows, but
+  // probabilistic Hough walks it on a slant and keeps 37 of them, too short for a tower's
+  // edge; with one edge the first frame guesses the tower's width (8 % of the frame's
+  // height, 22 px for 32) and its blade stations, and the hub is 7 px off. The track then
+  // carries the width: on the next frame the hub is found within 4 px of the truth.
+  const auto right_lit = shadowed(210.0);
+  Detector detector;
+  const Detection& first = detector.detect(right_lit.grey, right_lit.spec.pose.roll_deg);
+  ASSERT_TRUE(first.found) << to_string(first.failure);
+  const Detection& tracked =
+      detector.detect(right_lit.grey, right_lit.spec.pose.roll_deg,
+                      track_hint(right_lit, cv::Rect(0, 0, 480, 270), false, {2.f, 1.f}, 1.0));
+  EXPECT_LT(hub_error(tracked, right_lit.truth), 4.0) << to_string(tracked.failure);
 }
 
 TEST(HardCases, AnotherTurbinesTowerInTheFrame) {

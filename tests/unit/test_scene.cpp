@@ -31,9 +31,9 @@ double halfway_crossing(const cv::Mat& grey, int row, double guess, int reach) {
   return NAN;
 }
 
-// How far outside its truth the drawn tower's outline lies, median over the rows of `r` where
-// the tower stands on a flat background (crossings found halfway between the levels 5-6 px
-// either side of the truth).
+// How far outside its truth the drawn tower's outline lies, one offset per edge on each row of
+// `r` where the tower stands on a flat background (crossings found halfway between the levels
+// 5-6 px either side of the truth).
 std::vector<double> outline_outward_offsets(const test::Rendered& r) {
   std::vector<double> out;
   const cv::Mat& g = r.grey;
