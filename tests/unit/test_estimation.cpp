@@ -395,6 +395,27 @@ TEST(Estimation, AShadingRampsOutlineIsWhereItStarts) {
   EXPECT_NEAR(edges.right.x_at(180.0), 118.78, 0.4);  // the lit edge is a step: its peak
 }
 
+// Lit from behind the camera, a tower shades away to both its limbs (closed-loop start 30 at
+// 32 m, 5 m below the hub, one row of its smoothed frame): the left limb's grey ramps up over
+// 9 px from a small step at its outline, and the range read 10 % long on its steepest gradient.
+// Neither limb is darker inside than the other, so neither is the pair's shaded one.
+TEST(Estimation, ATowerLitFromTheFrontRampsToBothLimbs) {
+  // Columns 96-147: true outline at 102.33 on the left, 141.19 on the right.
+  const int profile[] = {129, 129, 129, 130, 129, 129, 131, 141, 160, 180, 196, 209, 219,
+                         228, 237, 244, 249, 252, 254, 254, 255, 255, 254, 254, 254, 254,
+                         254, 254, 254, 254, 255, 255, 254, 254, 254, 254, 254, 254, 253,
+                         250, 244, 235, 224, 209, 186, 160, 141, 132, 130, 130, 130, 130};
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(129));
+  for (int y = 100; y < 270; ++y)
+    for (int i = 0; i < 52; ++i)
+      grey.at<uchar>(y, 96 + i) = static_cast<uchar>(profile[i]);
+  const Tower tower = two_edge_tower(104.5f, 140.5f, 100.f);  // Hough took the steepest
+  TowerEdges edges;
+  ASSERT_TRUE(fit_tower_edges(grey, tower, TowerEdgeParams{}, edges));
+  EXPECT_NEAR(edges.left.x_at(180.0), 102.33, 0.5);
+  EXPECT_NEAR(edges.right.x_at(180.0), 141.19, 1.0);
+}
+
 // The shaded limb's outline is looked for outside the edge found; a blade pointing down
 // beside the tower, with ground between, has an edge there too. It leans: not the tower's.
 TEST(Estimation, ABladeBesideTheShadedLimbIsNotItsOutline) {
