@@ -116,6 +116,10 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.guidance.aim_x)},
     {"aim-y", "Aim point for the hub, fraction of the height", 0.0, 1.0,
      FIELD(double, nav.guidance.aim_y)},
+    {"low-aim-y",
+     "Aim point for the hub once its tower's range is only held, fraction of the height: the "
+     "UAV descends to see the tower against the sky (aim-y keeps it level)",
+     0.0, 1.0, FIELD(double, nav.guidance.low_aim_y)},
     {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0, 0.95,
      FIELD(double, nav.guidance.hysteresis)},
     {"yaw-rate-gain", "T1: yaw rate per degree of bearing error (1/s)", 0.0, 20.0,

@@ -91,7 +91,7 @@ void draw_overlay(Canvas& c, const NavFrame& f, const Detection& d, const WorkSc
 
   if (focal_px > 0.0) {
     const double half = focal_px * std::tan(deg2rad(g.box_deg));
-    const cv::Point2d aim(g.aim_x * c.width(), g.aim_y * c.height());
+    const cv::Point2d aim(g.aim_x * c.width(), f.aim_y * c.height());
     c.rectangle({aim.x - half, aim.y - half}, {aim.x + half, aim.y + half}, kBox, thick);
   }
   draw_hub(c, f, thick);

@@ -38,9 +38,15 @@ Command Guidance::step(const GuidanceInput& in) {
     cmd.yaw_rate = p.search_yaw_rate * last_side_;
     return cmd;
   }
+  // Only while surely far out: near the inspection point a range lost for a moment comes back
+  // as the UAV holds, and a descent there loses the rotor's top out of the frame.
+  if (in.fresh && !std::isfinite(in.distance_m) &&
+      in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m >
+          p.desired_distance_m + p.distance_tolerance_m)
+    aim_low_ = true;
   // Bearing and elevation of the hub from the aim point, in degrees.
   const double bearing = rad2deg(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
-  const double below = rad2deg(std::atan((in.hub_y - p.aim_y * in.height) / in.focal_px));
+  const double below = rad2deg(std::atan((in.hub_y - aim_y() * in.height) / in.focal_px));
   if (bearing != 0.0) last_side_ = bearing > 0.0 ? 1.0 : -1.0;
 
   // A task already running holds until its condition is clearly met again.

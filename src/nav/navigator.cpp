@@ -246,6 +246,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.focal_px = camera.fx;
   f.command = guidance_.step(in);
   f.task = guidance_.task();
+  f.aim_y = guidance_.aim_y();
   return f;
 }
 

@@ -28,6 +28,16 @@ GuidanceInput seen(double dx_deg, double dy_deg, double distance, double yaw) {
   return in;
 }
 
+// A fresh track whose tower's range is only held from before, the hub at the aim point that
+// puts it at (low_aim_y): the UAV has descended to it.
+GuidanceInput held(double distance, double sigma, double yaw) {
+  GuidanceInput in = seen(0.0, 0.0, NAN, yaw);
+  in.hub_y = GuidanceParams{}.low_aim_y * in.height;
+  in.held_distance_m = distance;
+  in.held_distance_sigma_m = sigma;
+  return in;
+}
+
 }  // namespace
 
 TEST(Guidance, SearchTurnsTowardWhereTheHubWasLastSeenAndHolds) {
@@ -68,9 +78,7 @@ TEST(Guidance, AnUnmeasuredTowerTurnsTheCameraButNeverMovesTheUav) {
 TEST(Guidance, ARangeHeldFromBeforeAlignsButApproachesOnlyWhileSurelyFar) {
   Guidance g;
   // The tower's range lost (one edge seen), held from before: T2 moves sideways on the yaw.
-  GuidanceInput in = seen(0.0, 0.0, NAN, -12.0);
-  in.held_distance_m = 60.0;
-  in.held_distance_sigma_m = 2.0;
+  GuidanceInput in = held(60.0, 2.0, -12.0);
   const Command align = g.step(in);
   EXPECT_EQ(g.task(), Task::kT2);
   EXPECT_LT(align.right, 0.0);
@@ -97,12 +105,51 @@ TEST(Guidance, ARangeHeldFromBeforeAlignsButApproachesOnlyWhileSurelyFar) {
   EXPECT_EQ(g.task(), Task::kT2);
 }
 
+TEST(Guidance, ARangeOnlyHeldFarOutAimsTheHubHigherSoTheUavDescends) {
+  Guidance g;
+  // Measured: the hub is aimed at the frame's centre.
+  g.step(seen(0.0, 0.0, 50.0, 0.0));
+  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+  // A hub without a tower ever measured moves nothing, and the aim stays.
+  Guidance unconfirmed;
+  EXPECT_FALSE(unconfirmed.step(seen(0.0, 0.0, NAN, 0.0)).translates());
+  EXPECT_DOUBLE_EQ(unconfirmed.aim_y(), 0.5);
+  // The range only held near the desired distance: it comes back as the UAV holds there.
+  GuidanceInput in = seen(0.0, 0.0, NAN, 0.0);
+  in.held_distance_m = 32.0;
+  in.held_distance_sigma_m = 1.0;
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+  // Held surely far out: the aim goes up the frame, and T1 descends to put the hub there.
+  in.held_distance_m = 50.0;
+  in.held_distance_sigma_m = 2.0;
+  const Command descend = g.step(in);
+  EXPECT_EQ(g.task(), Task::kT1);
+  EXPECT_DOUBLE_EQ(g.aim_y(), GuidanceParams{}.low_aim_y);
+  EXPECT_GT(descend.down, 0.0);
+  EXPECT_EQ(descend.forward, 0.0);
+  EXPECT_EQ(descend.right, 0.0);
+  // Measured again down there, the hub at the new aim: T1 is done, and the aim stays, lost
+  // for a moment or not.
+  GuidanceInput below = held(NAN, NAN, 0.0);
+  below.distance_m = 50.0;
+  below.distance_measurements = 20;
+  g.step(below);
+  EXPECT_EQ(g.task(), Task::kT3);
+  g.step(GuidanceInput{});
+  EXPECT_EQ(g.task(), Task::kSearch);
+  g.step(below);
+  EXPECT_EQ(g.task(), Task::kT3);
+  // A new stream starts at the centre again.
+  g.reset();
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+}
+
 TEST(Guidance, AYawHeldFromBeforeAlignsOnlyWhileSurelyOffAndNeverArrives) {
   Guidance g;
   // The tower hidden behind a blade: the filters have lost range and yaw, both held.
-  GuidanceInput in = seen(0.0, 0.0, NAN, NAN);
-  in.held_distance_m = 55.0;
-  in.held_distance_sigma_m = 3.0;
+  GuidanceInput in = held(55.0, 3.0, NAN);
   in.held_yaw_deg = 16.0;
   in.held_yaw_sigma_deg = 2.0;
   const Command align = g.step(in);

@@ -29,6 +29,12 @@ struct GuidanceParams {
   double yaw_tolerance_deg = 5.0;
   double box_deg = 4.0;  // half-size of the target box around the aim point, in view angle
   double aim_x = 0.5, aim_y = 0.5;  // aim point, fractions of the frame
+  // Where the hub is aimed instead once its tower's range is no longer measured, only held,
+  // and the UAV is surely (held_sigmas) farther than the desired distance: higher in the frame, so
+  // that T1 descends and the tower below the nacelle stands against the sky rather than against
+  // ground of its own grey. Kept until reset: a track lost for a moment is most often the same
+  // turbine found again.
+  double low_aim_y = 0.25;
   double hysteresis = 0.3;     // a task's condition must improve by this fraction before it is left
   double yaw_rate_gain = 1.5;  // deg/s per degree of bearing error
   double climb_gain = 0.4;     // m/s per degree of elevation error
@@ -73,12 +79,15 @@ class Guidance {
 
   Command step(const GuidanceInput& input);
   Task task() const { return task_; }
-  void reset() { task_ = Task::kSearch, last_side_ = 1.0; }
+  // The aim point's height now, a fraction of the frame (aim_y or low_aim_y).
+  double aim_y() const { return aim_low_ ? params_.low_aim_y : params_.aim_y; }
+  void reset() { task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false; }
 
  private:
   GuidanceParams params_;
   Task task_ = Task::kSearch;
   double last_side_ = 1.0;  // +1: the hub was last seen right of the aim point
+  bool aim_low_ = false;    // a range had to be held far out since the last reset
 };
 
 }  // namespace turbinenav

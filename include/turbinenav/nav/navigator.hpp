@@ -106,6 +106,7 @@ struct NavFrame {
 
   Task task = Task::kSearch;
   Command command;
+  double aim_y = 0.5;  // where the guidance aims the hub now, a fraction of the height
 };
 
 class Navigator {
