@@ -117,8 +117,8 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     {"aim-y", "Aim point for the hub, fraction of the height", 0.0, 1.0,
      FIELD(double, nav.guidance.aim_y)},
     {"low-aim-y",
-     "Aim point for the hub once its tower's range is only held, fraction of the height: the "
-     "UAV descends to see the tower against the sky (aim-y keeps it level)",
+     "Aim point for the hub once its tower's range is only held, far out (fraction of the "
+     "height): the UAV descends to see the tower against the sky; equal to aim-y it stays level",
      0.0, 1.0, FIELD(double, nav.guidance.low_aim_y)},
     {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0, 0.95,
      FIELD(double, nav.guidance.hysteresis)},

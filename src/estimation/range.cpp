@@ -43,7 +43,10 @@ RangeEstimate range_from_tower(const TowerEdges& edges, double top_y, double pit
   }
   const double f_d_top_over_d = sum / kRows;  // f D_top / d
   r.taper_excess = sum_yy > 0.0 ? sum_yv / sum_yy : NAN;
-  if (!(f_d_top_over_d > 0.5)) {
+  // Two edges closer than a few pixels blur into one gradient (the lens and the detector's
+  // smoothing): such a pair is one edge fitted twice, and reads a range of hundreds of metres.
+  constexpr double kMinWidthPx = 3.0;
+  if (!(f_d_top_over_d >= kMinWidthPx)) {
     r.reason = "too-narrow";
     return r;
   }

@@ -78,6 +78,17 @@ TrueGap true_gap(double distance_m, double yaw_deg) {
   return g;
 }
 
+// Two vertical tower edges at columns `left` and `right` fitted on rows [y_from, y_to], each
+// to 0.1 px.
+TowerEdges vertical_pair(double left, double right, double y_from, double y_to) {
+  TowerEdges edges;
+  edges.left = {left, 0.0, 40, 0.1};
+  edges.right = {right, 0.0, 40, 0.1};
+  edges.y_from = y_from;
+  edges.y_to = y_to;
+  return edges;
+}
+
 // A 480x270 grey frame: the convex `outline` at grey 170 on 90, blurred as a lens would.
 cv::Mat drawn_tower(const std::vector<cv::Point>& outline) {
   cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(90));
@@ -145,6 +156,21 @@ TEST(Estimation, RangeFromTheTrueOutlineIsExactWithTheTaperModel) {
     const double naive = s.intrinsics.fx * s.turbine.tower_top_diameter / edges.width_at(to);
     EXPECT_GT(std::abs(naive / gt.distance_tower_m - 1.0), 0.02) << distance;
   }
+}
+
+// A pair fitted 1 px apart is one edge fitted twice (closed-loop start 24 read 990 m so, at
+// 78 m): no range, not a tower 1000 m away.
+TEST(Estimation, APairNarrowerThanTheBlurHasNoRange) {
+  TowerEdges edges = vertical_pair(240.0, 241.1, 150.0, 268.0);
+  const TrueGap g = true_gap(45.0, 0.0);
+  const RangeEstimate narrow = range_from_tower(edges, 150.0, 0.0, g.spec.intrinsics, g.model);
+  EXPECT_FALSE(narrow.ok());
+  EXPECT_STREQ(narrow.reason, "too-narrow");
+  // 5 px apart (4 px at the top, by the taper) it is measured: a tower some 280 m away.
+  edges.right.a = 245.0;
+  const RangeEstimate far = range_from_tower(edges, 150.0, 0.0, g.spec.intrinsics, g.model);
+  ASSERT_TRUE(far.ok());
+  EXPECT_GT(far.distance_m, 200.0);
 }
 
 TEST(Estimation, YawFromTheTrueGapAndRangeIsExact) {
@@ -270,11 +296,7 @@ TEST(Estimation, OneTowerEdgeGivesNoYawWhereTheYawKnownCannotTellItsSide) {
 }
 
 TEST(Estimation, YawOutsideAsinsDomainIsUnknownNotClamped) {
-  TowerEdges edges;
-  edges.left = {200.0, 0.0, 20, 0.1};
-  edges.right = {220.0, 0.0, 20, 0.1};
-  edges.y_from = 120;
-  edges.y_to = 269;
+  const TowerEdges edges = vertical_pair(200.0, 220.0, 120.0, 269.0);
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   TurbineModel model;
   // 150 px beside the tower at 50 m would need the hub 18 m off the axis: no rotor does that.
