@@ -28,11 +28,15 @@ GuidanceInput seen(double dx_deg, double dy_deg, double distance, double yaw) {
   return in;
 }
 
-// A fresh track whose tower's range is only held from before, the hub at the aim point that
-// puts it at (low_aim_y): the UAV has descended to it.
-GuidanceInput held(double distance, double sigma, double yaw) {
-  GuidanceInput in = seen(0.0, 0.0, NAN, yaw);
+// `in` with the hub at low_aim_y: where T1 puts it once the aim has gone up the frame.
+GuidanceInput at_low_aim(GuidanceInput in) {
   in.hub_y = GuidanceParams{}.low_aim_y * in.height;
+  return in;
+}
+
+// A fresh track whose tower's range is only held from before, the hub at the raised aim.
+GuidanceInput held(double distance, double sigma, double yaw) {
+  GuidanceInput in = at_low_aim(seen(0.0, 0.0, NAN, yaw));
   in.held_distance_m = distance;
   in.held_distance_sigma_m = sigma;
   return in;
@@ -132,9 +136,7 @@ TEST(Guidance, ARangeOnlyHeldFarOutAimsTheHubHigherSoTheUavDescends) {
   EXPECT_EQ(descend.right, 0.0);
   // Measured again down there, the hub at the new aim: T1 is done, and the aim stays, lost
   // for a moment or not.
-  GuidanceInput below = held(NAN, NAN, 0.0);
-  below.distance_m = 50.0;
-  below.distance_measurements = 20;
+  const GuidanceInput below = at_low_aim(seen(0.0, 0.0, 50.0, 0.0));
   g.step(below);
   EXPECT_EQ(g.task(), Task::kT3);
   g.step(GuidanceInput{});
