@@ -151,10 +151,10 @@ void outline_peak(const cv::Mat& img, int row, double x0, int outward, int side,
       limb = limb_outline(p, img.cols, best, side, outward_px, min_gradient);
       if (std::isfinite(limb)) near = limb;
     }
-    // A lit edge is its outline, but a tower lit from the front shades away to both limbs.
-    const int ramp_side = outward != 0 ? outward : side;
-    if (ramp_side != 0 && !std::isfinite(limb)) {
-      const double start = ramp_start(p, img.cols, best, ramp_side, params.ramp_min_asymmetry_px,
+    // A lit edge is its outline, but a tower lit from the front shades away to both limbs: a
+    // ramp is looked for on either side known (`outward`, where set, is that side).
+    if (side != 0 && !std::isfinite(limb)) {
+      const double start = ramp_start(p, img.cols, best, side, params.ramp_min_asymmetry_px,
                                       params.ramp_min_gradient);
       if (std::isfinite(start)) near = start;
     }

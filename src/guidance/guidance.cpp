@@ -38,12 +38,13 @@ Command Guidance::step(const GuidanceInput& in) {
     cmd.yaw_rate = p.search_yaw_rate * last_side_;
     return cmd;
   }
+  // How far a held range, held_sigmas shorter, is still beyond the desired distance (NaN when
+  // none is held): T3 approaches on it, and the aim rises on it.
+  const double held_beyond = in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m -
+                             p.desired_distance_m - p.distance_tolerance_m;
   // Only while surely far out: near the inspection point a range lost for a moment comes back
   // as the UAV holds, and a descent there loses the rotor's top out of the frame.
-  if (in.fresh && !std::isfinite(in.distance_m) &&
-      in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m >
-          p.desired_distance_m + p.distance_tolerance_m)
-    aim_low_ = true;
+  if (in.fresh && !std::isfinite(in.distance_m) && held_beyond > 0.0) aim_low_ = true;
   // Bearing and elevation of the hub from the aim point, in degrees.
   const double bearing = rad2deg(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
   const double below = rad2deg(std::atan((in.hub_y - aim_y() * in.height) / in.focal_px));
@@ -96,9 +97,7 @@ Command Guidance::step(const GuidanceInput& in) {
       cmd.forward = clamp_abs(p.forward_gain * distance_error, p.max_forward);
     } else {
       // Closer only, and only while even a range held sigmas shorter is still too far.
-      const double short_of = in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m -
-                              p.desired_distance_m - p.distance_tolerance_m;
-      if (short_of > 0.0) cmd.forward = std::min(p.forward_gain * short_of, p.max_forward);
+      if (held_beyond > 0.0) cmd.forward = std::min(p.forward_gain * held_beyond, p.max_forward);
     }
   } else {
     task_ = Task::kArrived;
