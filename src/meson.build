@@ -22,6 +22,7 @@ core_sources = files(
   'vision/hub_body.cpp',
   'vision/lines.cpp',
   'vision/search_window.cpp',
+  'vision/spinner.cpp',
   'vision/tower.cpp',
   'video/grey_view.cpp',
   'video/pixel_format.cpp',

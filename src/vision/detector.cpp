@@ -64,6 +64,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.rejected_blades.clear();
   r.intersections = {};
   r.axes.clear();
+  r.spinner = {};
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
   r.times = {};
@@ -264,6 +265,11 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
                               r.intersections, r.hub);
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);
+  r.spinner = {};
+  if (hub && params_.refine_with_spinner &&
+      spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px,
+                           params_.spinner, r.spinner))
+    r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
   if (!hub) {
     r.failure = DetectFailure::kNoHub;

@@ -8,9 +8,11 @@
 
 #include "rendered.hpp"
 #include "turbinenav/scene/scenario.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
 #include "turbinenav/vision/blade_axis.hpp"
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
+#include "turbinenav/vision/spinner.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -322,4 +324,95 @@ TEST(Hub, ATowerMayRiseAboveTheHubAlongABladePointingUp) {
     EXPECT_LE(without.hub.y - without.tower()->top.y,
               no_blade_continues.max_tower_rise_widths * without.scale_px);
   }
+}
+
+namespace {
+
+// A spinner of `radius` at a sub-pixel `centre`, shaded darker below, from behind which three
+// blade roots 0.8 of its radius wide leave it; blurred and noisy as a camera sees it.
+cv::Mat spinner_view(cv::Point2d centre, double radius, bool spinner) {
+  cv::Mat img(270, 480, CV_8UC1, cv::Scalar(120));
+  cv::rectangle(img, {0, 150}, {479, 269}, cv::Scalar(80), cv::FILLED);  // the horizon
+  const int shift = 4;
+  const double unit = 1 << shift;
+  auto fixed = [&](cv::Point2d p) {
+    return cv::Point(static_cast<int>(std::lround(p.x * unit)),
+                     static_cast<int>(std::lround(p.y * unit)));
+  };
+  for (const double a : {25.0, 145.0, 265.0}) {
+    const double t = a * M_PI / 180.0;
+    const cv::Point2d tip = centre + cv::Point2d(std::sin(t), -std::cos(t)) * 160.0;
+    cv::line(img, fixed(centre), fixed(tip), cv::Scalar(185), static_cast<int>(0.8 * radius),
+             cv::LINE_AA, shift);
+  }
+  if (spinner) {
+    // Lit from above: the upper half brighter than the blades, the lower in shade.
+    cv::ellipse(img, fixed(centre), cv::Size(fixed({radius, radius})), 0.0, 180.0, 360.0,
+                cv::Scalar(215), cv::FILLED, cv::LINE_AA, shift);
+    cv::ellipse(img, fixed(centre), cv::Size(fixed({radius, radius})), 0.0, 0.0, 180.0,
+                cv::Scalar(160), cv::FILLED, cv::LINE_AA, shift);
+  }
+  cv::Mat noise(img.size(), CV_16S);
+  cv::randn(noise, 0, 2);
+  cv::Mat out;
+  img.convertTo(out, CV_16S);
+  out += noise;
+  out.convertTo(img, CV_8U);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  return img;
+}
+
+}  // namespace
+
+TEST(Spinner, ItsOutlineCentresTheHubWhereTheBladeRootsHidePartOfIt) {
+  const cv::Point2d centre(241.3, 128.6);
+  const double radius = 18.0;
+  const cv::Mat img = spinner_view(centre, radius, true);
+  const cv::Rect frame(0, 0, img.cols, img.rows);
+  SpinnerFinder finder;
+  Spinner s;
+  // From a hub estimate 20 px up and left of it, as blade edges crossing off the spinner give.
+  const double tower_width = 26.0;
+  ASSERT_TRUE(finder.find(img, frame, cv::Point2f(226.f, 114.f), tower_width, {}, s));
+  EXPECT_NEAR(s.centre.x, centre.x, 0.3);
+  EXPECT_NEAR(s.centre.y, centre.y, 0.3);
+  EXPECT_NEAR(s.radius_px, radius, 1.0);
+  EXPECT_GT(s.support, 0.5);
+  // Outside the window it is not looked for (the smoothed image is blank there).
+  EXPECT_FALSE(finder.find(img, cv::Rect(300, 0, 180, 270), cv::Point2f(226.f, 114.f),
+                           tower_width, {}, s));
+}
+
+TEST(Spinner, BladeRootsMeetingWithoutOneAreNotAnOutline) {
+  const cv::Point2d centre(241.3, 128.6);
+  const cv::Mat img = spinner_view(centre, 18.0, false);
+  SpinnerFinder finder;
+  Spinner s;
+  EXPECT_FALSE(finder.find(img, cv::Rect(0, 0, img.cols, img.rows), cv::Point2f(centre), 26.0,
+                           {}, s))
+      << "a circle of " << s.radius_px << " px at " << s.centre;
+}
+
+TEST(Spinner, CloseUpItMendsAHubWhereTheBladeEdgesCrossOffIt) {
+  // Closed-loop flight 5 at 92.4 s, 32 m out, 1 degree off the axis: the spinner is 53 px
+  // across, and the edges of the blade pointing left and the one pointing up-right, extended,
+  // cross 34 px up and left of it, above the nacelle's corner.
+  SceneSpec view = random_loop_flights(6)[5].scene;
+  view.pose.position = {-7.9298, 30.8717, 82.1152};
+  view.pose.heading_deg = 165.7647;
+  view.pose.pitch_deg = 0.4264;
+  view.pose.roll_deg = -0.8824;
+  view.seed = 100503939;
+  const auto r = render(view);
+  Detector without;
+  const Detection& off = without.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(off.found) << "the scene no longer shows the case: " << to_string(off.failure);
+  ASSERT_GT(hub_error(off, r.truth), 20.0) << "the scene no longer shows the case";
+  DetectorParams with_spinner;
+  with_spinner.refine_with_spinner = true;
+  Detector detector(with_spinner);
+  const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  EXPECT_LT(hub_error(d, r.truth), 1.5);
+  EXPECT_NEAR(d.spinner.radius_px, 26.5, 1.5);
 }

@@ -14,6 +14,7 @@
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
 #include "turbinenav/vision/lines.hpp"
+#include "turbinenav/vision/spinner.hpp"
 #include "turbinenav/vision/tower.hpp"
 
 namespace turbinenav {
@@ -58,6 +59,12 @@ struct DetectorParams {
   // where wires and braces cross is not a tower under a rotor.
   double max_tower_rise_widths = 1.5;
   double tower_continued_by_blade_deg = 20.0;
+  // The hub is moved to the centre of a spinner's outline found about it: close up the blades'
+  // roots are as wide as the spinner, and their edges, extended, may cross well off it. Off by
+  // default until it is fast: its vote over every gradient pixel near the hub costs more than
+  // the rest of the frame.
+  bool refine_with_spinner = false;
+  SpinnerParams spinner;
   HubBodyParams hub_body;
   bool require_hub_body = true;
   int min_blades = 2;
@@ -111,6 +118,7 @@ struct Detection {
   std::vector<Blade> rejected_blades;
   HubIntersections intersections;
   std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
+  Spinner spinner;              // its outline, when it placed the hub
   cv::Point2f hub{NAN, NAN};
   cv::Rect window;      // the part of the frame searched ...
   cv::Size window_of;   // ... and the frame's size
@@ -181,6 +189,7 @@ class Detector {
   std::vector<Blade> groups_;
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
+  SpinnerFinder spinner_finder_;
 };
 
 }  // namespace turbinenav
