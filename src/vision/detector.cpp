@@ -267,8 +267,8 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);
   r.spinner = {};
   if (hub && params_.refine_with_spinner &&
-      spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px,
-                           params_.spinner, r.spinner))
+      spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px, params_.spinner,
+                           r.spinner))
     r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
   if (!hub) {

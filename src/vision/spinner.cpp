@@ -46,8 +46,8 @@ bool fit_circle(const std::vector<cv::Point2d>& points, cv::Point2d& centre, dou
 
 }  // namespace
 
-bool SpinnerFinder::find(const cv::Mat& smoothed, cv::Rect window, cv::Point2f hub,
-                         double scale_px, const SpinnerParams& p, Spinner& spinner) {
+bool SpinnerFinder::find(const cv::Mat& smoothed, cv::Rect window, cv::Point2f hub, double scale_px,
+                         const SpinnerParams& p, Spinner& spinner) {
   spinner = {};
   if (smoothed.empty() || !(scale_px > 0.0) || !std::isfinite(hub.x) || !std::isfinite(hub.y))
     return false;

@@ -379,8 +379,8 @@ TEST(Spinner, ItsOutlineCentresTheHubWhereTheBladeRootsHidePartOfIt) {
   EXPECT_NEAR(s.radius_px, radius, 1.0);
   EXPECT_GT(s.support, 0.5);
   // Outside the window it is not looked for (the smoothed image is blank there).
-  EXPECT_FALSE(finder.find(img, cv::Rect(300, 0, 180, 270), cv::Point2f(226.f, 114.f),
-                           tower_width, {}, s));
+  EXPECT_FALSE(
+      finder.find(img, cv::Rect(300, 0, 180, 270), cv::Point2f(226.f, 114.f), tower_width, {}, s));
 }
 
 TEST(Spinner, BladeRootsMeetingWithoutOneAreNotAnOutline) {
@@ -388,8 +388,8 @@ TEST(Spinner, BladeRootsMeetingWithoutOneAreNotAnOutline) {
   const cv::Mat img = spinner_view(centre, 18.0, false);
   SpinnerFinder finder;
   Spinner s;
-  EXPECT_FALSE(finder.find(img, cv::Rect(0, 0, img.cols, img.rows), cv::Point2f(centre), 26.0,
-                           {}, s))
+  EXPECT_FALSE(
+      finder.find(img, cv::Rect(0, 0, img.cols, img.rows), cv::Point2f(centre), 26.0, {}, s))
       << "a circle of " << s.radius_px << " px at " << s.centre;
 }
 
