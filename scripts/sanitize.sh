@@ -25,8 +25,10 @@ else
   tests=$(meson test -C build-asan --no-rebuild --list 2>/dev/null | grep '^turbinenav:' |
     grep -v 'pipeline-flights' | sed 's|^turbinenav:[a-z]* / ||')
 fi
+# A test under the sanitizers takes 3-7 times its time, and the suite's timeouts are set for the
+# plain build.
 # shellcheck disable=SC2086  # one word per test name
-meson test -C build-asan --print-errorlogs --num-processes 2 $tests \
+meson test -C build-asan --print-errorlogs --num-processes 2 --timeout-multiplier 4 $tests \
   | tee build-asan/meson-test.out || status=$?
 ok=$(awk '/^Ok:/ {print $2}' build-asan/meson-test.out)
 fail=$(awk '/^Fail:/ {print $2}' build-asan/meson-test.out)
