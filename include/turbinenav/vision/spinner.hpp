@@ -4,6 +4,7 @@
 // them.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include <opencv2/core.hpp>
