@@ -157,9 +157,7 @@ const FieldSpec<ElementSettings, bool> kBools[] = {
      FIELD(bool, nav.detector.edges.auto_thresholds)},
     {"refine-hub", "Refine the hub with sub-pixel blade axes", false, true,
      FIELD(bool, nav.detector.refine_with_axes)},
-    {"refine-spinner",
-     "Move the hub to the centre of the spinner's outline when one is found (slow: about 15 ms "
-     "per frame close up)",
+    {"refine-spinner", "Move the hub to the centre of the spinner's outline when one is found",
      false, true, FIELD(bool, nav.detector.refine_with_spinner)},
     {"gimbal", "The camera is on a levelling gimbal: ignore the vehicle's roll and pitch", false,
      true, FIELD(bool, gimbal)},

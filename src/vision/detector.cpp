@@ -266,10 +266,6 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
                               r.intersections, r.hub);
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);
   r.spinner = {};
-  if (hub && params_.refine_with_spinner &&
-      spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px, params_.spinner,
-                           r.spinner))
-    r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
   if (!hub) {
     r.failure = DetectFailure::kNoHub;
@@ -297,6 +293,14 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
       return false;
     }
   }
+  // Only a rotor already judged one is mended: a circle found about a false crossing must not
+  // make it pass the checks above.
+  clock = std::chrono::steady_clock::now();
+  if (params_.refine_with_spinner &&
+      spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px, params_.spinner,
+                           r.spinner))
+    r.hub = r.spinner.centre;
+  r.times.hub_ms += lap_ms(clock);
   return true;
 }
 

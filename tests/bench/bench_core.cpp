@@ -241,19 +241,22 @@ NavigatorParams params_for(const test::Rendered& r) {
   return p;
 }
 
-void BM_CoreSteady(benchmark::State& state) {
+void core_steady(benchmark::State& state, bool spinner) {
   const Clip& c = clip_of(state);
-  Navigator navigator(params_for(c.steady.front()));
+  NavigatorParams params = params_for(c.steady.front());
+  params.detector.refine_with_spinner = spinner;
+  Navigator navigator(params);
   // One pass of the approach first: buffers sized, the track established.
   double t = 0.0;
   for (const test::Rendered& r : c.steady)
     navigator.process(r.grey, t += kApproachFrameTime, r.spec.pose.roll_deg, r.spec.pose.pitch_deg,
                       c.camera);
   Errors errors;
-  size_t i = 0, frames = 0;
+  // Playing the approach backwards from its end keeps the motion smooth: the first frame timed
+  // is the last one seen, not one 40 m away, which the range filter would take for an outlier.
+  size_t i = c.steady.size() - 1, frames = 0;
   std::uint64_t allocations = 0;
   for (auto _ : state) {
-    // Playing the approach backwards from its end keeps the motion smooth.
     const size_t n = c.steady.size();
     const size_t k = i % (2 * n - 2);
     const test::Rendered& r = c.steady[k < n ? k : 2 * n - 2 - k];
@@ -268,6 +271,14 @@ void BM_CoreSteady(benchmark::State& state) {
     state.ResumeTiming();
   }
   report(state, errors, frames, allocations);
+}
+
+void BM_CoreSteady(benchmark::State& state) {
+  core_steady(state, true);
+}
+// What the spinner's outline costs and gains (DetectorParams::refine_with_spinner).
+void BM_CoreSteadyWithoutSpinner(benchmark::State& state) {
+  core_steady(state, false);
 }
 
 void BM_CoreFromScratch(benchmark::State& state) {
@@ -316,6 +327,7 @@ BENCHMARK(BM_HubFilter)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Guidance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Overlay)->Apply(sizes);
 BENCHMARK(BM_CoreSteady)->Apply(sizes);
+BENCHMARK(BM_CoreSteadyWithoutSpinner)->Apply(sizes);
 BENCHMARK(BM_CoreFromScratch)->Apply(sizes);
 
 int main(int argc, char** argv) {

@@ -5,6 +5,7 @@
 #include <gst/video/gstvideometa.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -39,43 +40,65 @@ struct Harness {
   }
 };
 
+// The median of the finite values: NaN when there are none.
+double finite_median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 double hub_error(const GstTurbineNavMeta* m, const GroundTruth& t) {
   return std::hypot(m->hub_measured_x - t.hub_px.x(), m->hub_measured_y - t.hub_px.y());
 }
 
 }  // namespace
 
-// The element must report what the core finds on the same frame, in every format (the grey
-// image differs a little between RGB and YUV conversions), and the hub where it was drawn.
+// The element must report what the core finds on the same frames, in every format (the grey
+// image differs a little between RGB and YUV conversions), and the hub where it was drawn. A
+// frame's reading moves by a degree or so from frame to frame (the windowed and the whole-frame
+// searches alternate), so the medians over the frames are compared.
 TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
   const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  constexpr int kFrames = 7;
   Navigator core;
-  NavFrame expected;
-  for (int i = 0; i < 5; ++i)
-    expected = core.process(r.grey, i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
-  ASSERT_TRUE(std::isfinite(expected.distance_m));
-  ASSERT_TRUE(std::isfinite(expected.yaw_deg));
+  std::vector<double> distance, yaw, tower_width;
+  for (int i = 0; i < kFrames; ++i) {
+    const NavFrame& f =
+        core.process(r.grey, i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
+    distance.push_back(f.distance_m);
+    yaw.push_back(f.yaw_deg);
+    tower_width.push_back(f.tower_width_px);
+  }
+  const double expected_distance = finite_median(distance), expected_yaw = finite_median(yaw),
+               expected_width = finite_median(tower_width);
+  ASSERT_TRUE(std::isfinite(expected_distance));
+  ASSERT_TRUE(std::isfinite(expected_yaw));
+  ASSERT_TRUE(std::isfinite(expected_width));
   for (GstVideoFormat format : kFormats) {
     SCOPED_TRACE(gst_video_format_to_string(format));
     Harness harness(caps_string(format, r.bgr.cols, r.bgr.rows));
     g_object_set(harness.element(), "pitch", r.spec.pose.pitch_deg, nullptr);
     GstTurbineNavMeta* m = nullptr;
     GstBuffer* out = nullptr;
-    // A few frames: the distance and yaw filters need agreement before they report.
-    for (int i = 0; i < 5; ++i) {
+    distance.clear(), yaw.clear(), tower_width.clear();
+    for (int i = 0; i < kFrames; ++i) {
       if (out) gst_buffer_unref(out);
       out = harness.run(r.bgr, format, i * kFrame);
       m = gst_buffer_get_turbine_nav_meta(out);
       ASSERT_NE(m, nullptr);
       EXPECT_EQ(m->frame, static_cast<guint64>(i));
+      distance.push_back(m->distance_m);
+      yaw.push_back(m->yaw_deg);
+      tower_width.push_back(m->tower_width_px);
     }
     EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED);
     EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_TRACKING);
     EXPECT_EQ(m->width, r.bgr.cols);
     EXPECT_LT(hub_error(m, r.truth), 2.0);
-    EXPECT_NEAR(m->distance_m, expected.distance_m, 0.02 * expected.distance_m);
-    EXPECT_NEAR(m->yaw_deg, expected.yaw_deg, 1.0);
-    EXPECT_NEAR(m->tower_width_px, expected.tower_width_px, 0.02 * expected.tower_width_px);
+    EXPECT_NEAR(finite_median(distance), expected_distance, 0.02 * expected_distance);
+    EXPECT_NEAR(finite_median(yaw), expected_yaw, 1.0);
+    EXPECT_NEAR(finite_median(tower_width), expected_width, 0.02 * expected_width);
     EXPECT_GE(m->n_blades, 2u);
     EXPECT_TRUE(std::isfinite(m->proc_ms));
     GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, 0);

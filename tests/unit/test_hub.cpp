@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -366,21 +368,23 @@ cv::Mat spinner_view(cv::Point2d centre, double radius, bool spinner) {
 
 TEST(Spinner, ItsOutlineCentresTheHubWhereTheBladeRootsHidePartOfIt) {
   const cv::Point2d centre(241.3, 128.6);
-  const double radius = 18.0;
-  const cv::Mat img = spinner_view(centre, radius, true);
-  const cv::Rect frame(0, 0, img.cols, img.rows);
-  SpinnerFinder finder;
-  Spinner s;
-  // From a hub estimate 20 px up and left of it, as blade edges crossing off the spinner give.
-  const double tower_width = 26.0;
-  ASSERT_TRUE(finder.find(img, frame, cv::Point2f(226.f, 114.f), tower_width, {}, s));
-  EXPECT_NEAR(s.centre.x, centre.x, 0.3);
-  EXPECT_NEAR(s.centre.y, centre.y, 0.3);
-  EXPECT_NEAR(s.radius_px, radius, 1.0);
-  EXPECT_GT(s.support, 0.5);
-  // Outside the window it is not looked for (the smoothed image is blank there).
-  EXPECT_FALSE(
-      finder.find(img, cv::Rect(300, 0, 180, 270), cv::Point2f(226.f, 114.f), tower_width, {}, s));
+  // From the smallest outline sought to one voted for at a level four times coarser.
+  for (const auto& [radius, tower_width] : {std::pair{12.0, 20.0}, {18.0, 26.0}, {30.0, 40.0}}) {
+    SCOPED_TRACE("radius " + std::to_string(radius));
+    const cv::Mat img = spinner_view(centre, radius, true);
+    const cv::Rect frame(0, 0, img.cols, img.rows);
+    SpinnerFinder finder;
+    Spinner s;
+    // From a hub estimate 20 px up and left of it, as blade edges crossing off the spinner give.
+    ASSERT_TRUE(finder.find(img, frame, cv::Point2f(226.f, 114.f), tower_width, {}, s));
+    EXPECT_NEAR(s.centre.x, centre.x, 0.3);
+    EXPECT_NEAR(s.centre.y, centre.y, 0.3);
+    EXPECT_NEAR(s.radius_px, radius, 1.0);
+    EXPECT_GT(s.support, 0.5);
+    // Outside the window it is not looked for (the smoothed image is blank there).
+    EXPECT_FALSE(finder.find(img, cv::Rect(300, 0, 180, 270), cv::Point2f(226.f, 114.f),
+                             tower_width, {}, s));
+  }
 }
 
 TEST(Spinner, BladeRootsMeetingWithoutOneAreNotAnOutline) {
@@ -404,13 +408,13 @@ TEST(Spinner, CloseUpItMendsAHubWhereTheBladeEdgesCrossOffIt) {
   view.pose.roll_deg = -0.8824;
   view.seed = 100503939;
   const auto r = render(view);
-  Detector without;
+  DetectorParams no_spinner;
+  no_spinner.refine_with_spinner = false;
+  Detector without(no_spinner);
   const Detection& off = without.detect(r.grey, view.pose.roll_deg);
   ASSERT_TRUE(off.found) << "the scene no longer shows the case: " << to_string(off.failure);
   ASSERT_GT(hub_error(off, r.truth), 20.0) << "the scene no longer shows the case";
-  DetectorParams with_spinner;
-  with_spinner.refine_with_spinner = true;
-  Detector detector(with_spinner);
+  Detector detector;  // the spinner is sought by default
   const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
   ASSERT_TRUE(d.found) << to_string(d.failure);
   EXPECT_LT(hub_error(d, r.truth), 1.5);

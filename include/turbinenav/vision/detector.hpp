@@ -60,10 +60,8 @@ struct DetectorParams {
   double max_tower_rise_widths = 1.5;
   double tower_continued_by_blade_deg = 20.0;
   // The hub is moved to the centre of a spinner's outline found about it: close up the blades'
-  // roots are as wide as the spinner, and their edges, extended, may cross well off it. Off by
-  // default until it is fast: its vote over every gradient pixel near the hub costs more than
-  // the rest of the frame.
-  bool refine_with_spinner = false;
+  // roots are as wide as the spinner, and their edges, extended, may cross well off it.
+  bool refine_with_spinner = true;
   SpinnerParams spinner;
   HubBodyParams hub_body;
   bool require_hub_body = true;

@@ -15,7 +15,9 @@ struct SpinnerParams {
   // Radii sought, in tower widths at the top: a spinner is about as wide as the tower's top.
   double min_radius_widths = 0.3;
   double max_radius_widths = 1.3;
-  double min_radius_px = 5.0;        // smaller outlines are a few pixels of blur
+  // Smaller outlines are a few pixels of blur, and a spinner's shading draws circles as good
+  // inside them (one of 7 px, 5 px off the hub, at 70 m).
+  double min_radius_px = 10.0;
   double max_radius_frac = 0.15;     // of the frame's height
   double search_widths = 2.0;        // centres this far from the hub estimate
   double min_edge_contrast = 2.5;    // grey levels per pixel on the outline
@@ -23,6 +25,10 @@ struct SpinnerParams {
   int rays = 72;                     // the outline is sought on this many rays from the centre
   double min_support = 0.6;          // fraction of rays that find it, occluded by the blades or not
   double max_residual_px = 1.0;      // outline points farther from the fitted circle are dropped
+  // Centres are voted for on a level coarse enough that the smallest radius sought spans this
+  // many of its pixels (never finer than the frame): the votes need only place the outline
+  // within a few pixels, and their cost grows with the cube of the level's resolution.
+  double coarse_radii = 3.0;
 };
 
 struct Spinner {
@@ -40,13 +46,19 @@ class SpinnerFinder {
             const SpinnerParams& params, Spinner& spinner);
 
  private:
-  // Votes for centres over the square of `side` pixels from `origin` (frame pixels).
-  void vote_centres(cv::Point origin, int side, const SpinnerParams& params);
-  bool outline_about(cv::Point2d centre, const SpinnerParams& params, Spinner& spinner);
+  // Votes, at the coarse level, for centres over the square of `side` coarse pixels from
+  // `origin` (frame pixels).
+  void vote_centres(const cv::Mat& smoothed, cv::Point2d origin, int side,
+                    const SpinnerParams& params);
+  // The outline about `centre`, known within `tolerance_px`.
+  bool outline_about(cv::Point2d centre, double tolerance_px, const SpinnerParams& params,
+                     Spinner& spinner);
 
   double r_lo_ = 0.0, r_hi_ = 0.0;  // radii sought
+  int level_ = 1;                   // frame pixels per coarse pixel
   cv::Rect roi_;                    // of the frame, where the gradients are
-  cv::Mat gx_, gy_, votes_;
+  cv::Mat gx_, gy_;                 // on the frame's pixels
+  cv::Mat coarse_, cgx_, cgy_, cmag_, votes_;
   std::vector<double> peaks_;     // per ray and sample: the outline's radius where it peaks, or NaN
   std::vector<double> strength_;  // along one ray
   std::vector<int> agree_, seen_;
