@@ -265,7 +265,6 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
                               r.intersections, r.hub);
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);
-  r.spinner = {};
   r.times.hub_ms += lap_ms(clock);
   if (!hub) {
     r.failure = DetectFailure::kNoHub;
