@@ -14,11 +14,13 @@ float smoothstep(float lo, float hi, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
+// The hills' elevation above the flat horizon spans this times (texel - 0.25), texels in [0, 1].
+constexpr double kHillsRad = deg2rad(1.8);
+
 // Elevation (radians) of the skyline at an azimuth: distant hills, or the sea's flat edge.
-double skyline(const WorldSpec& world, const NoiseTexture& tex, double azimuth) {
-  if (world.terrain != Terrain::kHills) return 0.0;
+double skyline(const NoiseTexture& tex, double azimuth) {
   const double u = azimuth * kTexelsPerTurn * 3.0;
-  return deg2rad(1.8) * (tex.sample(u, 41.0) - 0.25);
+  return kHillsRad * (tex.sample(u, 41.0) - 0.25);
 }
 
 Eigen::Vector3f sky_colour(const WorldSpec& world, const Lighting& light, const NoiseTexture& tex,
@@ -27,8 +29,10 @@ Eigen::Vector3f sky_colour(const WorldSpec& world, const Lighting& light, const 
   Eigen::Vector3f c = light.horizon_rgb * (1.f - up) + light.zenith_rgb * up;
   const double cos_sun = d.dot(light.sun);
   if (world.sky != Sky::kOvercast) {
-    const float glow = static_cast<float>(0.45 * std::exp((cos_sun - 1.0) / 0.0015) +
-                                          0.12 * std::exp((cos_sun - 1.0) / 0.06));
+    // The disc's term is skipped where it is below 1e-34, which leaves the sum's bits as they are.
+    const double disc = (cos_sun - 1.0) / 0.0015;
+    const double halo = 0.12 * std::exp((cos_sun - 1.0) / 0.06);
+    const float glow = static_cast<float>(disc > -78.0 ? 0.45 * std::exp(disc) + halo : halo);
     c += light.sun_rgb * glow;
   }
   if (world.sky == Sky::kClear) return c;
@@ -49,28 +53,30 @@ Eigen::Vector3f sky_colour(const WorldSpec& world, const Lighting& light, const 
   return c * (1.f - density) + light.cloud_rgb * (lit * density);
 }
 
-Eigen::Vector3f ground_colour(const WorldSpec& world, const Lighting& light,
-                              const NoiseTexture& tex, const Eigen::Vector3d& eye,
-                              const Eigen::Vector3d& d) {
-  // Rays above the flat horizon meet the hills of the skyline, a few km away.
-  constexpr double kHills = 1800.0;
-  double distance = kHills;
-  Eigen::Vector2d hit(0.0, 0.0);
-  if (d.z() < -1e-6 && eye.z() > 0.0) {
-    const double t = eye.z() / -d.z();
-    hit = eye.head<2>() + d.head<2>() * t;
-    distance = std::min(distance, d.head<2>().norm() * t);
-  }
-  float texture = 0.5f;
-  if (distance < kHills) {
-    // Far texels would alias into shimmer; they fade out with range.
-    const float detail = static_cast<float>(std::exp(-distance / 450.0));
-    texture = 0.5f + detail * (tex.sample(hit.x() / 9.0, hit.y() / 9.0) - 0.5f) +
-              0.5f * detail * (tex.sample(hit.x() / 1.7 + 77.0, hit.y() / 1.7) - 0.5f);
-  }
+// Rays above the flat horizon meet the hills of the skyline, a few km away.
+constexpr double kHills = 1800.0;
+
+Eigen::Vector3f textured_ground(const WorldSpec& world, const Lighting& light, float texture,
+                                double distance) {
   const float strength = world.terrain == Terrain::kSea ? 0.35f : 1.1f;
   const Eigen::Vector3f c = light.ground_rgb * (1.f + strength * (texture - 0.5f));
   return haze(light, c, distance, world.haze_distance * 0.6);
+}
+
+// `far` is textured_ground(world, light, 0.5f, kHills): the same for every ray that far.
+Eigen::Vector3f ground_colour(const WorldSpec& world, const Lighting& light,
+                              const NoiseTexture& tex, const Eigen::Vector3d& eye,
+                              const Eigen::Vector3d& d, const Eigen::Vector3f& far) {
+  if (d.z() >= -1e-6 || eye.z() <= 0.0) return far;
+  const double t = eye.z() / -d.z();
+  const Eigen::Vector2d hit = eye.head<2>() + d.head<2>() * t;
+  const double distance = d.head<2>().norm() * t;
+  if (distance >= kHills) return far;
+  // Far texels would alias into shimmer; they fade out with range.
+  const float detail = static_cast<float>(std::exp(-distance / 450.0));
+  const float texture = 0.5f + detail * (tex.sample(hit.x() / 9.0, hit.y() / 9.0) - 0.5f) +
+                        0.5f * detail * (tex.sample(hit.x() / 1.7 + 77.0, hit.y() / 1.7) - 0.5f);
+  return textured_ground(world, light, texture, distance);
 }
 
 }  // namespace
@@ -85,20 +91,30 @@ void render_background(const Camera& camera, const WorldSpec& world, const Light
   const Eigen::Vector3d d00 = to_world.col(2) - du * k.cx - dv * k.cy;
   const Eigen::Vector3d eye = camera.pose().position;
   const double px_per_rad = k.fy;
+  const Eigen::Vector3f far_ground = textured_ground(world, light, 0.5f, kHills);
+  // Rays this far below the lowest the skyline gets (2 px clear of its anti-aliasing) are all
+  // ground: they need neither their elevation nor the sky.
+  const bool hills = world.terrain == Terrain::kHills;
+  const double lowest_skyline = hills ? -0.25 * kHillsRad : 0.0;
+  const double all_ground_z = std::sin(lowest_skyline - 2.0 / px_per_rad);
 
   for (int y = 0; y < k.height; ++y) {
     auto* row = rgb.ptr<cv::Vec3f>(y);
     for (int x = 0; x < k.width; ++x) {
       const Eigen::Vector3d d = (d00 + du * x + dv * y).normalized();
-      const double horizontal = std::hypot(d.x(), d.y());
-      const double elevation = std::atan2(d.z(), horizontal);
-      const double azimuth = std::atan2(d.x(), d.y());
-      // The skyline is anti-aliased by how far (in pixels) the ray is below it.
-      const double below = (skyline(world, texture, azimuth) - elevation) * px_per_rad;
-      const float ground = static_cast<float>(std::clamp(below + 0.5, 0.0, 1.0));
-      Eigen::Vector3f c = Eigen::Vector3f::Zero();
-      if (ground < 1.f) c += sky_colour(world, light, texture, d, elevation) * (1.f - ground);
-      if (ground > 0.f) c += ground_colour(world, light, texture, eye, d) * ground;
+      Eigen::Vector3f c;
+      if (d.z() < all_ground_z) {
+        c = ground_colour(world, light, texture, eye, d, far_ground);
+      } else {
+        const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        const double horizon = hills ? skyline(texture, std::atan2(d.x(), d.y())) : 0.0;
+        // The skyline is anti-aliased by how far (in pixels) the ray is below it.
+        const double below = (horizon - elevation) * px_per_rad;
+        const float ground = static_cast<float>(std::clamp(below + 0.5, 0.0, 1.0));
+        c = Eigen::Vector3f::Zero();
+        if (ground < 1.f) c += sky_colour(world, light, texture, d, elevation) * (1.f - ground);
+        if (ground > 0.f) c += ground_colour(world, light, texture, eye, d, far_ground) * ground;
+      }
       row[x] = cv::Vec3f(c.x(), c.y(), c.z());
     }
   }

@@ -6,9 +6,9 @@
 
 namespace turbinenav::scene {
 
-void fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::Mat& colour,
-                  cv::Mat& alpha) {
-  if (n < 3) return;
+cv::Rect fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::Mat& colour,
+                      cv::Mat& alpha) {
+  if (n < 3) return {};
   double y_min = pts[0].y(), y_max = pts[0].y();
   for (int i = 1; i < n; ++i) {
     y_min = std::min(y_min, pts[i].y());
@@ -19,6 +19,7 @@ void fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::M
   const int row_to = std::min(colour.rows, static_cast<int>(std::ceil(y_max)));
   constexpr int kMaxCrossings = 32;
   std::array<double, kMaxCrossings> xs;
+  int x_lo = colour.cols, x_hi = 0, y_lo = colour.rows, y_hi = 0;
   for (int y = row_from; y < row_to; ++y) {
     int count = 0;
     for (int i = 0; i < n && count < kMaxCrossings; ++i) {
@@ -38,12 +39,18 @@ void fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::M
       // Columns whose centre x satisfies left <= x < right.
       const int from = std::max(0, static_cast<int>(std::ceil(xs[k])));
       const int to = std::min(colour.cols, static_cast<int>(std::ceil(xs[k + 1])));
+      if (from >= to) continue;
       for (int x = from; x < to; ++x) {
         c[x] = bgr;
         m[x] = 255;
       }
+      x_lo = std::min(x_lo, from);
+      x_hi = std::max(x_hi, to);
+      y_lo = std::min(y_lo, y);
+      y_hi = y + 1;
     }
   }
+  return x_lo < x_hi ? cv::Rect(x_lo, y_lo, x_hi - x_lo, y_hi - y_lo) : cv::Rect();
 }
 
 }  // namespace turbinenav::scene

@@ -50,7 +50,38 @@ struct SceneRenderer::Impl {
   std::vector<Polygon3> polys;
   std::vector<Polygon2> overlays;
   cv::Mat fine_colour, fine_alpha;  // supersampled layer of everything but the background
+  cv::Rect painted;                 // of the fine layer: outside it, the layer is empty
   cv::Mat colour, alpha, background, frame;
+
+  // Clears the layer only where the last frame painted it: most of it is sky, every frame.
+  void clear_layer(cv::Size size) {
+    if (fine_colour.size() != size) {
+      fine_colour.create(size, CV_8UC3);
+      fine_alpha.create(size, CV_8UC1);
+      painted = cv::Rect(cv::Point(0, 0), size);
+    }
+    fine_colour(painted).setTo(cv::Scalar::all(0));
+    fine_alpha(painted).setTo(cv::Scalar::all(0));
+    painted = cv::Rect();
+  }
+
+  // Area-averages the layer down by `s`, its blocks being whole: only the blocks that were
+  // painted are averaged, the same to the bit as averaging the whole layer.
+  void downsample_layer(int s, cv::Size size) {
+    colour.create(size, CV_8UC3);
+    alpha.create(size, CV_8UC1);
+    colour.setTo(cv::Scalar::all(0));
+    alpha.setTo(cv::Scalar::all(0));
+    if (painted.empty()) return;
+    const int x0 = painted.x / s, y0 = painted.y / s;
+    const int x1 = std::min(size.width, (painted.br().x + s - 1) / s);
+    const int y1 = std::min(size.height, (painted.br().y + s - 1) / s);
+    const cv::Rect out(x0, y0, x1 - x0, y1 - y0);
+    const cv::Rect in(x0 * s, y0 * s, out.width * s, out.height * s);
+    cv::Mat colour_out = colour(out), alpha_out = alpha(out);
+    cv::resize(fine_colour(in), colour_out, out.size(), 0, 0, cv::INTER_AREA);
+    cv::resize(fine_alpha(in), alpha_out, out.size(), 0, 0, cv::INTER_AREA);
+  }
 
   void fill(const Eigen::Vector2d* pts, int n, const Eigen::Vector3f& rgb) {
     // Clip to a guard band so that the raster's rows and columns stay well inside an int.
@@ -64,7 +95,7 @@ struct SceneRenderer::Impl {
     if (n < 3) return;
     const cv::Vec3b bgr(cv::saturate_cast<uchar>(rgb.z()), cv::saturate_cast<uchar>(rgb.y()),
                         cv::saturate_cast<uchar>(rgb.x()));
-    scene::fill_polygon(a.data(), n, bgr, fine_colour, fine_alpha);
+    painted |= scene::fill_polygon(a.data(), n, bgr, fine_colour, fine_alpha);
   }
 
   void draw(const Camera& cam, const Polygon3& poly) {
@@ -109,10 +140,7 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
   std::sort(m.polys.begin(), m.polys.end(),
             [](const Polygon3& a, const Polygon3& b) { return a.depth > b.depth; });
 
-  m.fine_colour.create(k.height * s, k.width * s, CV_8UC3);
-  m.fine_alpha.create(k.height * s, k.width * s, CV_8UC1);
-  m.fine_colour.setTo(cv::Scalar::all(0));
-  m.fine_alpha.setTo(cv::Scalar::all(0));
+  m.clear_layer(cv::Size(k.width * s, k.height * s));
   for (const Polygon3& poly : m.polys)
     m.draw(fine, poly);
 
@@ -131,8 +159,7 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
     }
   }
 
-  cv::resize(m.fine_colour, m.colour, cv::Size(k.width, k.height), 0, 0, cv::INTER_AREA);
-  cv::resize(m.fine_alpha, m.alpha, cv::Size(k.width, k.height), 0, 0, cv::INTER_AREA);
+  m.downsample_layer(s, cv::Size(k.width, k.height));
 
   // The layer is premultiplied: uncovered fine pixels were black.
   m.frame.create(k.height, k.width, CV_32FC3);

@@ -194,10 +194,11 @@ TEST(Scene, ApproachSequenceClosesInOnTheAxis) {
 TEST(Raster, APolygonCoversThePixelsWhoseCentresItHolds) {
   cv::Mat colour(30, 30, CV_8UC3, cv::Scalar::all(0)), alpha(30, 30, CV_8UC1, cv::Scalar(0));
   const Eigen::Vector2d square[4] = {{10.0, 5.25}, {20.0, 5.25}, {20.0, 15.25}, {10.0, 15.25}};
-  scene::fill_polygon(square, 4, cv::Vec3b(1, 2, 3), colour, alpha);
+  const cv::Rect painted = scene::fill_polygon(square, 4, cv::Vec3b(1, 2, 3), colour, alpha);
   // Columns 10-19 and rows 6-15: ten each, as many as the square is wide and high
   // (cv::fillPoly fills eleven).
   EXPECT_EQ(cv::countNonZero(alpha), 100);
+  EXPECT_EQ(painted, cv::Rect(10, 6, 10, 10));
   EXPECT_EQ(alpha.at<uchar>(6, 10), 255);
   EXPECT_EQ(alpha.at<uchar>(15, 19), 255);
   EXPECT_EQ(alpha.at<uchar>(5, 10), 0);
@@ -218,8 +219,10 @@ TEST(Raster, PolygonsSharingEdgesTileWithoutGapsOrOverlaps) {
   cv::Mat covered(size, CV_32SC1, cv::Scalar(0)), colour(size, CV_8UC3), alpha(size, CV_8UC1);
   auto fill = [&](std::vector<Eigen::Vector2d> pts) {
     alpha.setTo(0);
-    scene::fill_polygon(pts.data(), static_cast<int>(pts.size()), cv::Vec3b(255, 255, 255), colour,
-                        alpha);
+    const cv::Rect painted = scene::fill_polygon(pts.data(), static_cast<int>(pts.size()),
+                                                 cv::Vec3b(255, 255, 255), colour, alpha);
+    // The renderer downsamples only what the polygons painted.
+    EXPECT_EQ(painted, cv::boundingRect(alpha));
     cv::Mat one;
     alpha.convertTo(one, CV_32SC1, 1.0 / 255.0);
     covered += one;

@@ -15,7 +15,8 @@ namespace turbinenav::scene {
 
 // Paints `bgr` into `colour` (CV_8UC3) and 255 into `alpha` (CV_8UC1, the same size) on every
 // pixel whose centre (x, y integers) lies inside the polygon `pts[0..n)` (even-odd rule).
-void fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::Mat& colour,
-                  cv::Mat& alpha);
+// Returns the bounding box of the pixels painted (empty if none).
+cv::Rect fill_polygon(const Eigen::Vector2d* pts, int n, const cv::Vec3b& bgr, cv::Mat& colour,
+                      cv::Mat& alpha);
 
 }  // namespace turbinenav::scene
