@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang, ASan and UBSan (build-fuzz/) and runs
-# each for SECONDS (default 60) from a copy of its checked-in seed corpus
+# each for SECONDS (default 60), all at once, from a copy of its checked-in seed corpus
 # (tests/fuzz/corpus/NAME). A crash, leak, timeout (10 s per input) or more
 # than 2 GiB fails. Prints each target's executions and coverage.
 #   scripts/fuzz.sh [SECONDS]
@@ -20,15 +20,22 @@ export ASAN_OPTIONS=fast_unwind_on_malloc=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 rm -f "$GST_REGISTRY"
-status=0
-for target in mavlink core element; do
+targets=(mavlink core element)
+# The targets run side by side: each gets SECONDS of wall time, the machine's cores shared.
+pids=()
+for target in "${targets[@]}"; do
   work=build-fuzz/corpus/$target
   mkdir -p "$work" build-fuzz/artifacts
   cp -n tests/fuzz/corpus/$target/* "$work/"
-  log=build-fuzz/fuzz-$target.log
-  if build-fuzz/tests/fuzz/fuzz-$target -max_total_time="$seconds" -timeout=10 \
-      -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-      -artifact_prefix=build-fuzz/artifacts/$target- "$work" >"$log" 2>&1; then
+  build-fuzz/tests/fuzz/fuzz-$target -max_total_time="$seconds" -timeout=10 \
+    -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix=build-fuzz/artifacts/$target- "$work" >"build-fuzz/fuzz-$target.log" 2>&1 &
+  pids+=($!)
+done
+status=0
+for i in "${!targets[@]}"; do
+  target=${targets[$i]} work=build-fuzz/corpus/${targets[$i]} log=build-fuzz/fuzz-${targets[$i]}.log
+  if wait "${pids[$i]}"; then
     runs=$(awk '/^stat::number_of_executed_units/ {print $2}' "$log")
     cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1)
     echo "fuzz $target: $runs inputs in ${seconds} s, $cov edges, corpus $(ls "$work" | wc -l) files"

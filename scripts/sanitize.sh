@@ -2,9 +2,11 @@
 # The test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-asan/): any invalid access, leak or undefined behaviour fails the test
 # it happens in. The in-process closed loop flies only its first start (under
-# the sanitizers a flight costs 5x its time); the real-time pipeline flights are
-# left out (their timing, not their code, is what slows). Run scripts/setup.sh first.
-#   scripts/sanitize.sh [TEST ...]   (default: all of them but the pipeline flights)
+# the sanitizers a flight costs 5x its time), beside the other tests. Left out:
+# the real-time pipeline flights (their timing, not their code, is what slows)
+# and the plots' sample flight (the same in-process loop, then Python).
+# Run scripts/setup.sh first.
+#   scripts/sanitize.sh [TEST ...]   (default: all of them but those two)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -f build-asan/build.ninja ]; then
@@ -23,7 +25,7 @@ if (($# > 0)); then
   tests="$*"
 else
   tests=$(meson test -C build-asan --no-rebuild --list 2>/dev/null | grep '^turbinenav:' |
-    grep -v 'pipeline-flights' | sed 's|^turbinenav:[a-z]* / ||')
+    grep -vE 'pipeline-flights|flight-plots' | sed 's|^turbinenav:[a-z]* / ||')
 fi
 # A test under the sanitizers takes 3-7 times its time, and the suite's timeouts are set for the
 # plain build.

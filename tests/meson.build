@@ -40,10 +40,12 @@ test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
     dependencies : [support_dep]),
   suite : 'accuracy', timeout : 900, verbose : true)
 
-# The loop closed in simulation; prints success rate, times and clearances.
+# The loop closed in simulation; prints success rate, times and clearances. Its flights take
+# both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests.
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
   dependencies : [support_dep, dependency('threads')])
-test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true, is_parallel : false)
+test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true,
+  is_parallel : get_option('b_sanitize') != 'none')
 
 if get_option('benchmarks')
   benchmark_dep = dependency('benchmark')
