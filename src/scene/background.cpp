@@ -106,7 +106,9 @@ void render_background(const Camera& camera, const WorldSpec& world, const Light
       if (d.z() < all_ground_z) {
         c = ground_colour(world, light, texture, eye, d, far_ground);
       } else {
-        const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+        // d is a unit vector: its elevation is asin(z), what atan2(z, hypot(x, y)) gives at thrice
+        // the cost.
+        const double elevation = std::asin(d.z());
         const double horizon = hills ? skyline(texture, std::atan2(d.x(), d.y())) : 0.0;
         // The skyline is anti-aliased by how far (in pixels) the ray is below it.
         const double below = (horizon - elevation) * px_per_rad;

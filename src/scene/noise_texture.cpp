@@ -7,7 +7,6 @@
 namespace turbinenav::scene {
 
 namespace {
-constexpr int kMask = NoiseTexture::kSize - 1;
 
 float smooth(float t) {
   return t * t * (3.0f - 2.0f * t);
@@ -48,24 +47,6 @@ NoiseTexture::NoiseTexture(std::uint64_t seed, int octaves)
   }
   for (float& v : texels_)
     v /= total;
-}
-
-float NoiseTexture::sample(double u, double v) const {
-  const double fu = std::floor(u);
-  const double fv = std::floor(v);
-  const float tu = static_cast<float>(u - fu);
-  const float tv = static_cast<float>(v - fv);
-  const int x0 = static_cast<int>(static_cast<long long>(fu) & kMask);
-  const int y0 = static_cast<int>(static_cast<long long>(fv) & kMask);
-  const int x1 = (x0 + 1) & kMask;
-  const int y1 = (y0 + 1) & kMask;
-  const float a = texels_[y0 * kSize + x0];
-  const float b = texels_[y0 * kSize + x1];
-  const float c = texels_[y1 * kSize + x0];
-  const float d = texels_[y1 * kSize + x1];
-  const float top = a + (b - a) * tu;
-  const float bottom = c + (d - c) * tu;
-  return top + (bottom - top) * tv;
 }
 
 }  // namespace turbinenav::scene

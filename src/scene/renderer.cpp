@@ -50,37 +50,64 @@ struct SceneRenderer::Impl {
   std::vector<Polygon3> polys;
   std::vector<Polygon2> overlays;
   cv::Mat fine_colour, fine_alpha;  // supersampled layer of everything but the background
-  cv::Rect painted;                 // of the fine layer: outside it, the layer is empty
+  // The layer in bands of kBandRows output rows, each with the fine columns painted in it:
+  // outside those, the layer is empty. Most of it is sky, every frame, and the layer is 16 times
+  // the frame's pixels.
+  static constexpr int kBandRows = 8;
+  struct Span {
+    int lo, hi;
+    bool empty() const { return lo >= hi; }
+  };
+  int band_fine_rows = 0;
+  std::vector<Span> painted;
   cv::Mat colour, alpha, background, frame;
 
-  // Clears the layer only where the last frame painted it: most of it is sky, every frame.
-  void clear_layer(cv::Size size) {
-    if (fine_colour.size() != size) {
-      fine_colour.create(size, CV_8UC3);
-      fine_alpha.create(size, CV_8UC1);
-      painted = cv::Rect(cv::Point(0, 0), size);
-    }
-    fine_colour(painted).setTo(cv::Scalar::all(0));
-    fine_alpha(painted).setTo(cv::Scalar::all(0));
-    painted = cv::Rect();
+  cv::Rect band_rect(int band, Span span) const {
+    const int y = band * band_fine_rows;
+    return {span.lo, y, span.hi - span.lo, std::min(band_fine_rows, fine_colour.rows - y)};
   }
 
-  // Area-averages the layer down by `s`, its blocks being whole: only the blocks that were
-  // painted are averaged, the same to the bit as averaging the whole layer.
+  void clear_layer(cv::Size size, int s) {
+    if (fine_colour.size() != size || band_fine_rows != kBandRows * s) {
+      fine_colour.create(size, CV_8UC3);
+      fine_alpha.create(size, CV_8UC1);
+      band_fine_rows = kBandRows * s;
+      painted.assign((size.height + band_fine_rows - 1) / band_fine_rows, Span{0, size.width});
+    }
+    for (int b = 0; b < static_cast<int>(painted.size()); ++b) {
+      if (painted[b].empty()) continue;
+      fine_colour(band_rect(b, painted[b])).setTo(cv::Scalar::all(0));
+      fine_alpha(band_rect(b, painted[b])).setTo(cv::Scalar::all(0));
+      painted[b] = Span{size.width, 0};
+    }
+  }
+
+  void mark_painted(const cv::Rect& r) {
+    if (r.empty()) return;
+    for (int b = r.y / band_fine_rows; b <= (r.br().y - 1) / band_fine_rows; ++b) {
+      painted[b].lo = std::min(painted[b].lo, r.x);
+      painted[b].hi = std::max(painted[b].hi, r.br().x);
+    }
+  }
+
+  // Area-averages the layer down by `s`, its blocks being whole: only the blocks painted are
+  // averaged, the same to the bit as averaging the whole layer.
   void downsample_layer(int s, cv::Size size) {
     colour.create(size, CV_8UC3);
     alpha.create(size, CV_8UC1);
     colour.setTo(cv::Scalar::all(0));
     alpha.setTo(cv::Scalar::all(0));
-    if (painted.empty()) return;
-    const int x0 = painted.x / s, y0 = painted.y / s;
-    const int x1 = std::min(size.width, (painted.br().x + s - 1) / s);
-    const int y1 = std::min(size.height, (painted.br().y + s - 1) / s);
-    const cv::Rect out(x0, y0, x1 - x0, y1 - y0);
-    const cv::Rect in(x0 * s, y0 * s, out.width * s, out.height * s);
-    cv::Mat colour_out = colour(out), alpha_out = alpha(out);
-    cv::resize(fine_colour(in), colour_out, out.size(), 0, 0, cv::INTER_AREA);
-    cv::resize(fine_alpha(in), alpha_out, out.size(), 0, 0, cv::INTER_AREA);
+    for (int b = 0; b < static_cast<int>(painted.size()); ++b) {
+      if (painted[b].empty()) continue;
+      const int x0 = painted[b].lo / s, y0 = b * kBandRows;
+      const int x1 = std::min(size.width, (painted[b].hi + s - 1) / s);
+      const int y1 = std::min(size.height, y0 + kBandRows);
+      const cv::Rect out(x0, y0, x1 - x0, y1 - y0);
+      const cv::Rect in(x0 * s, y0 * s, out.width * s, out.height * s);
+      cv::Mat colour_out = colour(out), alpha_out = alpha(out);
+      cv::resize(fine_colour(in), colour_out, out.size(), 0, 0, cv::INTER_AREA);
+      cv::resize(fine_alpha(in), alpha_out, out.size(), 0, 0, cv::INTER_AREA);
+    }
   }
 
   void fill(const Eigen::Vector2d* pts, int n, const Eigen::Vector3f& rgb) {
@@ -95,7 +122,7 @@ struct SceneRenderer::Impl {
     if (n < 3) return;
     const cv::Vec3b bgr(cv::saturate_cast<uchar>(rgb.z()), cv::saturate_cast<uchar>(rgb.y()),
                         cv::saturate_cast<uchar>(rgb.x()));
-    painted |= scene::fill_polygon(a.data(), n, bgr, fine_colour, fine_alpha);
+    mark_painted(scene::fill_polygon(a.data(), n, bgr, fine_colour, fine_alpha));
   }
 
   void draw(const Camera& cam, const Polygon3& poly) {
@@ -140,7 +167,7 @@ void SceneRenderer::render(const SceneSpec& spec, cv::Mat& bgr, GroundTruth* tru
   std::sort(m.polys.begin(), m.polys.end(),
             [](const Polygon3& a, const Polygon3& b) { return a.depth > b.depth; });
 
-  m.clear_layer(cv::Size(k.width * s, k.height * s));
+  m.clear_layer(cv::Size(k.width * s, k.height * s), s);
   for (const Polygon3& poly : m.polys)
     m.draw(fine, poly);
 
