@@ -4,6 +4,7 @@
 # (tests/fuzz/corpus/NAME). A crash, leak, timeout (10 s per input) or more
 # than 2 GiB fails. Prints each target's executions and coverage.
 #   scripts/fuzz.sh [SECONDS]
+#   scripts/fuzz.sh --build-only   (configure and build, run nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -12,6 +13,7 @@ if [ ! -f build-fuzz/build.ninja ]; then
     -Db_sanitize=address,undefined -Db_lundef=false -Doptimization=1 -Ddebug=true
 fi
 ninja -C build-fuzz
+[ "$seconds" = --build-only ] && exit 0
 export GST_PLUGIN_PATH=$PWD/build-fuzz/gst GST_REGISTRY=$PWD/build-fuzz/fuzz-registry.bin
 export GST_REGISTRY_FORK=no  # the sanitized plugin loads only in the instrumented process
 # The slow unwinder sees through GLib (no frame pointers), so that a leak's

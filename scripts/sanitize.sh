@@ -7,6 +7,7 @@
 # and the plots' sample flight (the same in-process loop, then Python).
 # Run scripts/setup.sh first.
 #   scripts/sanitize.sh [TEST ...]   (default: all of them but those two)
+#   scripts/sanitize.sh --build-only  (configure and build, run nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -f build-asan/build.ninja ]; then
@@ -15,6 +16,7 @@ if [ ! -f build-asan/build.ninja ]; then
 fi
 ninja -C build-asan
 scripts/test-deps.sh build-asan
+[ "${1:-}" = --build-only ] && exit 0
 export ASAN_OPTIONS=detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan-suite.supp:print_suppressions=0

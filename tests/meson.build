@@ -116,6 +116,5 @@ valgrind = find_program('valgrind', required : false)
 if valgrind.found() and get_option('b_sanitize') == 'none'
   test('memcheck', find_program('valgrind/test_memcheck.sh'),
     args : [meson.current_build_dir() / 'memcheck', meson.current_source_dir() / 'valgrind' / 'gst.supp'],
-    depends : [gst_plugin], env : gst_script_env, suite : 'memcheck', timeout : 600,
-    is_parallel : false)
+    depends : [gst_plugin], env : gst_script_env, suite : 'memcheck', timeout : 600)
 endif
