@@ -46,6 +46,7 @@ void Navigator::reset() {
   expected_forward_ = expected_right_ = 0.0;
   held_range_.reset();
   held_yaw_.reset();
+  last_held_range_m_ = last_held_range_sigma_m_ = last_held_range_time_s_ = NAN;
 }
 
 void Navigator::hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change) {
@@ -155,19 +156,26 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   last_time_s_ = time_s;
   last_yaw_rate_dps_ = yaw_rate_dps;
 
-  SearchHint hint;
+  SearchHint& hint = hint_;
+  hint = SearchHint{};
+  // The tower's width from the held range, coasting too, and for a while after the track is lost
+  // (search_range_hint_s).
+  double range = held_range_.value(), range_sigma = held_range_.sigma();
+  if (!tracker_.valid() && time_s - last_held_range_time_s_ <= params_.search_range_hint_s) {
+    range = last_held_range_m_;
+    range_sigma = last_held_range_sigma_m_;
+  }
+  if (range > 0.0) {
+    hint.tower_width_px =
+        static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
+    const double near = range - 3.0 * range_sigma;
+    hint.tower_width_ratio =
+        static_cast<float>(near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : NAN);
+  }
   if (tracker_.measured()) {
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    const double range = held_range_.value();
-    if (range > 0.0) {
-      hint.tower_width_px =
-          static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
-      const double near = range - 3.0 * held_range_.sigma();
-      hint.tower_width_ratio =
-          static_cast<float>(near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : NAN);
-    } else if (detector_.last().found)
-      hint.tower_width_px = detector_.last().scale_px;
+    if (!(range > 0.0) && detector_.last().found) hint.tower_width_px = detector_.last().scale_px;
     if (params_.search_window && ++frames_since_full_search_ < params_.full_search_every)
       hint.window = search_window(detector_.last(), hint.hub, tracker_.position_sigma_px(),
                                   work->size(), params_.detector.lines, params_.window);
@@ -187,6 +195,11 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold(held_range_, distance_, time_s, distance_rate * dt);
+  if (held_range_.ok()) {
+    last_held_range_m_ = held_range_.value();
+    last_held_range_sigma_m_ = held_range_.sigma();
+    last_held_range_time_s_ = time_s;
+  }
 
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, work_camera);
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_rotor_shape(d, roll_deg, pitch_deg, work_camera);

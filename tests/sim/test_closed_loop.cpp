@@ -83,10 +83,10 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level as a guard, only ever raised: 8 of 12 since session 13's range from the
-  // blades' chord (6 before; 24 of 50 in session 13, 21 in session 12). A shortened run (the
-  // sanitizers') checks the safety of its flights only.
+  // Today's level as a guard, only ever raised: 9 of 12 since session 22's tower sized by the
+  // last range through a search (8 since session 13's range from the blades' chord, 6 before).
+  // A shortened run (the sanitizers') checks the safety of its flights only.
   if (kRuns == 12) {
-    EXPECT_GE(arrived, 8);
+    EXPECT_GE(arrived, 9);
   }
 }

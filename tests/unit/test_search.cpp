@@ -153,3 +153,35 @@ TEST(Search, TheTrackFollowsTheCamerasOwnTurnsWhenToldTheYawRate) {
   EXPECT_LE(stale_detections(true), 1);
   EXPECT_GE(stale_detections(false), 8);  // the turns read as the hub's motion
 }
+
+TEST(Search, ALostTrackLeavesTheTowerSizedByTheLastRangeForAWhile) {
+  // 40 m out, the track and the range settle; then 3 s of sky lose the track. SEARCH only turns the
+  // UAV, so the range held until then still sizes the tower (a single edge would otherwise be
+  // given a stand-in width: 22 px here for a true 40), for search_range_hint_s and no longer.
+  const SceneSpec base = easy_view(40.0, 5.0, 20.0);
+  NavigatorParams p;
+  p.turbine = base.turbine.data_sheet();
+  Navigator navigator(p);
+  double t = 0.0, truth_m = NAN;
+  for (int i = 0; i < 40; ++i, t += 0.1) {
+    SceneSpec spec = base;
+    spec.seed = base.seed + i;
+    const auto r = render(spec);
+    truth_m = r.truth.distance_tower_m;
+    navigator.process(r.grey, t, 0.0, 0.0, spec.intrinsics);
+  }
+  const double range = navigator.last().distance_m;
+  ASSERT_NEAR(range, truth_m, 0.1 * truth_m);
+  const double width = base.intrinsics.fx * p.turbine.tower_top_diameter / range;
+  cv::Mat sky(base.intrinsics.height, base.intrinsics.width, CV_8UC1, cv::Scalar(180));
+  const double lost_from = t;
+  for (; t < lost_from + 3.0; t += 0.1)
+    navigator.process(sky, t, 0.0, 0.0, base.intrinsics);
+  ASSERT_EQ(navigator.last().task, Task::kSearch);
+  EXPECT_FALSE(std::isfinite(navigator.search_hint().hub.x));
+  EXPECT_NEAR(navigator.search_hint().tower_width_px, width, 0.05 * width);
+  EXPECT_GT(navigator.search_hint().tower_width_ratio, 1.0f);
+  for (; t < lost_from + p.search_range_hint_s + 1.0; t += 0.1)
+    navigator.process(sky, t, 0.0, 0.0, base.intrinsics);
+  EXPECT_FALSE(navigator.search_hint().tower_width_px > 0.f);
+}

@@ -35,6 +35,10 @@ struct NavigatorParams {
   // none), carried on by the expected motion, its sigma growing as the filter's would: the
   // one-edge yaw is read on it, and where commands_flown, guidance may align and approach on it.
   HeldEstimateParams held_range{60.0, distance_filter.process_sigma_per_s, 0.0};
+  // The range held when the track was last valid sizes the tower in the search for this long
+  // after the track is lost: SEARCH only turns the UAV, it keeps its range. Without it a tower
+  // showing one edge is sized by a guess, and a false rotor can fit the guess.
+  double search_range_hint_s = 20.0;
   // The held range puts the tower's width in the search hint: a pair of edges wider or narrower
   // than that by more than this ratio, or than 3 of the range's sigmas make it, is tried after
   // the other candidates (the tower's limb and a blade's edge in front of it, 2.4 times as wide,
@@ -131,6 +135,8 @@ class Navigator {
   const NavFrame& last() const { return frame_; }
   // The last detection, in work-image coordinates (see work_scale).
   const Detection& detection() const { return detector_.last(); }
+  // What the last frame's search was told: where the hub should be, the tower's width.
+  const SearchHint& search_hint() const { return hint_; }
   const WorkScale& work_scale() const { return scale_; }
   // This frame's estimates; its yaw may be read from one tower edge on the held range.
   const FrameEstimate& estimate() const { return estimate_; }
@@ -160,6 +166,8 @@ class Navigator {
   // The UAV's expected velocity from the commands given (body frame forward and right, m/s).
   double expected_forward_ = 0.0, expected_right_ = 0.0;
   HeldEstimate held_range_, held_yaw_;
+  SearchHint hint_;
+  double last_held_range_m_ = NAN, last_held_range_sigma_m_ = NAN, last_held_range_time_s_ = NAN;
 };
 
 }  // namespace turbinenav
