@@ -51,8 +51,9 @@ struct SceneRenderer::Impl {
   std::vector<Polygon2> overlays;
   cv::Mat fine_colour, fine_alpha;  // supersampled layer of everything but the background
   // The layer in bands of kBandRows output rows, each with the fine columns painted in it:
-  // outside those, the layer is empty. Most of it is sky, every frame, and the layer is 16 times
-  // the frame's pixels.
+  // outside those, the layer is empty. Most of it is sky, every frame, and the layer has s^2
+  // times the frame's pixels. The band height in fine rows is kept, not derived: the same layer
+  // size can come with another s (480 wide at 4x, 960 at 2x).
   static constexpr int kBandRows = 8;
   struct Span {
     int lo, hi;
