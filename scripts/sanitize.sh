@@ -4,7 +4,9 @@
 # it happens in. The in-process closed loop flies only its first start (under
 # the sanitizers a flight costs 5x its time), beside the other tests. Left out:
 # the real-time pipeline flights (their timing, not their code, is what slows)
-# and the plots' sample flight (the same in-process loop, then Python).
+# and the plots' sample flight (the same in-process loop, then Python). One file is
+# built without ASan, UBSan kept: the renderer's per-pixel sky and ground shading
+# (src/meson.build says why).
 # Run scripts/setup.sh first.
 #   scripts/sanitize.sh [TEST ...]   (default: all of them but those two)
 #   scripts/sanitize.sh --build-only  (configure and build, run nothing)
