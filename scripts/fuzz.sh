@@ -8,9 +8,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+# No debug information (a fifth of the build's time): a report names the functions, and the
+# input it saves in build-fuzz/artifacts/ replays under a -g build for the lines.
 if [ ! -f build-fuzz/build.ninja ]; then
   CC=clang CXX=clang++ meson setup build-fuzz -Dfuzzers=true -Dtests=false -Dbenchmarks=false \
-    -Db_sanitize=address,undefined -Db_lundef=false -Doptimization=1 -Ddebug=true
+    -Db_sanitize=address,undefined -Db_lundef=false -Doptimization=1 -Ddebug=false
 fi
 ninja -C build-fuzz
 [ "$seconds" = --build-only ] && exit 0
