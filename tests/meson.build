@@ -41,11 +41,13 @@ test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
   suite : 'accuracy', timeout : 900, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
-# both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests.
+# both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests,
+# started first: it is their longest.
+sanitized = get_option('b_sanitize') != 'none'
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
   dependencies : [support_dep, dependency('threads')])
 test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true,
-  is_parallel : get_option('b_sanitize') != 'none')
+  is_parallel : sanitized, priority : sanitized ? 10 : 0)
 
 if get_option('benchmarks')
   benchmark_dep = dependency('benchmark')
@@ -113,7 +115,7 @@ test('pipeline-flights', find_program('sim/test_pipeline_flights.sh'),
 # memcheck over both elements in a pipeline (not under the sanitizers: they and valgrind exclude
 # each other).
 valgrind = find_program('valgrind', required : false)
-if valgrind.found() and get_option('b_sanitize') == 'none'
+if valgrind.found() and not sanitized
   test('memcheck', find_program('valgrind/test_memcheck.sh'),
     args : [meson.current_build_dir() / 'memcheck', meson.current_source_dir() / 'valgrind' / 'gst.supp'],
     depends : [gst_plugin], env : gst_script_env, suite : 'memcheck', timeout : 600)
