@@ -33,9 +33,12 @@ foreach name, source : unit_tests
   test(name, exe, suite : 'unit', timeout : 120)
 endforeach
 
-# Over hundreds of rendered frames; prints its figures.
+# Over hundreds of rendered frames; prints its figures. Under the sanitizers it is the longest
+# test after the closed loop, and starts beside it.
+sanitized = get_option('b_sanitize') != 'none'
 accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
-test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true)
+test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true,
+  priority : sanitized ? 5 : 0)
 test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
     dependencies : [support_dep]),
   suite : 'accuracy', timeout : 900, verbose : true)
@@ -43,7 +46,6 @@ test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
 # both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests,
 # started first: it is their longest.
-sanitized = get_option('b_sanitize') != 'none'
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
   dependencies : [support_dep, dependency('threads')])
 test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true,
