@@ -16,6 +16,10 @@ glib_dep = dependency('glib-2.0')
 
 public_inc = include_directories('include')
 
+# -Db_sanitize: what the sanitized builds (scripts/sanitize.sh, fuzz.sh) change is read from these.
+sanitizers = get_option('b_sanitize') == 'none' ? [] : get_option('b_sanitize').split(',')
+sanitized = sanitizers.length() > 0
+
 # libFuzzer targets (tests/fuzz) need clang; everything is built with its
 # coverage instrumentation so that the fuzzers see into the core and the plugin.
 if get_option('fuzzers')

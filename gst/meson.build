@@ -60,7 +60,7 @@ gst_test_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry
 gst_script_env = environment()
 gst_script_env.set('GST_PLUGIN_PATH', meson.current_build_dir())
 gst_script_env.set('GST_REGISTRY', meson.project_build_root() / 'gst-test-registry.bin')
-if get_option('b_sanitize') != 'none'
+if sanitized
   # A sanitized plugin loads only where the sanitizer runtime came first: the
   # registry is scanned in the test's own process, not GStreamer's helper, and
   # GStreamer's tools get the runtime preloaded (their own leaks are not ours).
@@ -68,7 +68,7 @@ if get_option('b_sanitize') != 'none'
   gst_script_env.set('GST_REGISTRY_FORK', 'no')
   cc = meson.get_compiler('c')
   runtimes = []
-  foreach lib : get_option('b_sanitize').split(',')
+  foreach lib : sanitizers
     lib_name = {'address' : 'libasan.so', 'undefined' : 'libubsan.so'}.get(lib, '')
     if lib_name != ''
       runtimes += run_command(cc.cmd_array() + ['-print-file-name=' + lib_name],

@@ -64,7 +64,7 @@ core_deps = [opencv_dep, eigen_dep, glib_dep]
 background_lib = static_library('turbinenav-background', 'scene/background.cpp',
   include_directories : public_inc,
   dependencies : core_deps,
-  cpp_args : get_option('b_sanitize').split(',').contains('address') ? ['-fno-sanitize=address'] : [],
+  cpp_args : sanitizers.contains('address') ? ['-fno-sanitize=address'] : [],
   pic : true)
 
 turbinenav_core = static_library('turbinenav-core', core_sources,

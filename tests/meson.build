@@ -35,7 +35,6 @@ endforeach
 
 # Over hundreds of rendered frames; prints its figures. Under the sanitizers it is the longest
 # test after the closed loop, and starts beside it.
-sanitized = get_option('b_sanitize') != 'none'
 accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
 test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true,
   priority : sanitized ? 5 : 0)
