@@ -6,7 +6,8 @@
 # the real-time pipeline flights (their timing, not their code, is what slows)
 # and the plots' sample flight (the same in-process loop, then Python). One file is
 # built without ASan, UBSan kept: the renderer's per-pixel sky and ground shading
-# (src/meson.build says why).
+# (src/meson.build says why). The accuracy and bad-input tests render a third of their views
+# (tests/support/view_count.hpp): their counts are checked on the full set, in the plain suite.
 # Run scripts/setup.sh first.
 #   scripts/sanitize.sh [TEST ...]   (default: all of them but those two)
 #   scripts/sanitize.sh --build-only  (configure and build, run nothing)
@@ -22,7 +23,7 @@ scripts/test-deps.sh build-asan
 export ASAN_OPTIONS=detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan-suite.supp:print_suppressions=0
-export TURBINENAV_CLOSED_LOOP_RUNS=1
+export TURBINENAV_CLOSED_LOOP_RUNS=1 TURBINENAV_TEST_VIEWS_PERCENT=35
 rm -f build-asan/gst-test-registry.bin
 status=0
 if (($# > 0)); then

@@ -10,11 +10,13 @@
 #include "accuracy_table.hpp"
 #include "rendered.hpp"
 #include "turbinenav/estimation/estimator.hpp"
+#include "view_count.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::AccuracyTable;
 using turbinenav::test::hub_error;
 using turbinenav::test::render;
+using turbinenav::test::views_to_run;
 
 namespace {
 
@@ -38,7 +40,8 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   Detector detector;
   double detect_ms = 0.0;
   int frames = 0, within_5px = 0, found = 0;
-  while (frames < 240) {
+  const int views = views_to_run(240);
+  while (frames < views) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
     if (!r.truth.hub_in_view) continue;
@@ -64,8 +67,10 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   // big); 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
   // before the blade bodies were required, 147 and 70 before the first checks. So
   // the rate found counts wrong hubs too: precision is guarded, not it.
-  EXPECT_GE(within_5px, 157);
-  EXPECT_LE(found - within_5px, 24);
+  if (views == 240) {
+    EXPECT_GE(within_5px, 157);
+    EXPECT_LE(found - within_5px, 24);
+  }
   EXPECT_LE(all.median, 3.0);
 }
 
@@ -76,7 +81,8 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   std::vector<double> range_errors, yaw_errors;
   int frames = 0, signs = 0, signs_right = 0;
   int by_source[4] = {0, 0, 0, 0};
-  while (frames < 200) {
+  const int views = views_to_run(200);
+  while (frames < views) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
     if (!r.truth.hub_in_view) continue;
@@ -122,9 +128,11 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   // Wrong widths are the danger (a long reading flies the UAV too close): 82 of 93 readings
   // within 10 % today, 60 of 91 before a lit limb's outline and a leaning outline were told
   // apart.
-  EXPECT_GE(within_10, 76);
+  if (views == 200) {
+    EXPECT_GE(within_10, 76);
+    EXPECT_GE(by_source[3], by_source[1]);
+  }
   EXPECT_LE(yaw_median, 2.5);
-  EXPECT_GE(by_source[3], by_source[1]);
   EXPECT_GE(signs_right, 0.9 * signs);
 }
 
@@ -133,14 +141,15 @@ TEST(Accuracy, NoHubWithoutATurbine) {
   std::mt19937_64 rng(77);
   Detector detector;
   int hubs_empty = 0, hubs_uav = 0;
-  for (int i = 0; i < 80; ++i) {
+  const int views = views_to_run(80);
+  for (int i = 0; i < views; ++i) {
     const auto empty = render(random_empty_view(rng, k, false));
     hubs_empty += detector.detect(empty.grey, empty.spec.pose.roll_deg).found;
     const auto uav = render(random_empty_view(rng, k, true));
     hubs_uav += detector.detect(uav.grey, uav.spec.pose.roll_deg).found;
   }
-  std::printf("hubs reported: %d of 80 sky-and-ground frames, %d of 80 with UAV parts\n",
-              hubs_empty, hubs_uav);
+  std::printf("hubs reported: %d of %d sky-and-ground frames, %d of %d with UAV parts\n",
+              hubs_empty, views, hubs_uav, views);
   EXPECT_EQ(hubs_empty, 0);
   EXPECT_EQ(hubs_uav, 0);
 }

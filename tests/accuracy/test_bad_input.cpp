@@ -10,9 +10,11 @@
 
 #include "rendered.hpp"
 #include "turbinenav/nav/navigator.hpp"
+#include "view_count.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::render;
+using turbinenav::test::views_to_run;
 
 namespace {
 
@@ -35,7 +37,7 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
     Navigator navigator;
     Tally t;
     cv::Mat grey(k.height, k.width, CV_8UC1);
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0, frames = views_to_run(400); i < frames; ++i) {
       if (kind == 0) grey.setTo(0);
       if (kind == 1) grey.setTo(255);
       if (kind == 2) cv::randu(grey, 0, 256);
@@ -63,7 +65,7 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
   std::mt19937_64 rng(5);
   Tally t;
   int scenes_with_hub = 0;
-  const int scenes = 200;
+  const int scenes = views_to_run(200);
   for (int i = 0; i < scenes; ++i) {
     const SceneSpec s = random_structures_view(rng, k);
     const auto r = render(s);
