@@ -12,8 +12,7 @@ int views_to_run(int full) {
   const int p = std::clamp(std::atoi(percent), 1, 100);
   const int views = std::max(1, full * p / 100);
   if (views < full)
-    std::printf("%d of its %d views (TURBINENAV_TEST_VIEWS_PERCENT=%d)\n", views,
-                full, p);
+    std::printf("%d of its %d views (TURBINENAV_TEST_VIEWS_PERCENT=%d)\n", views, full, p);
   return views;
 }
 
