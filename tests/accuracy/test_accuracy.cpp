@@ -40,7 +40,8 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   Detector detector;
   double detect_ms = 0.0;
   int frames = 0, within_5px = 0, found = 0;
-  const int views = views_to_run(240);
+  constexpr int kAllViews = 240;
+  const int views = views_to_run(kAllViews);
   while (frames < views) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
@@ -67,7 +68,7 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
   // big); 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
   // before the blade bodies were required, 147 and 70 before the first checks. So
   // the rate found counts wrong hubs too: precision is guarded, not it.
-  if (views == 240) {
+  if (views == kAllViews) {
     EXPECT_GE(within_5px, 157);
     EXPECT_LE(found - within_5px, 24);
   }
@@ -81,7 +82,8 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   std::vector<double> range_errors, yaw_errors;
   int frames = 0, signs = 0, signs_right = 0;
   int by_source[4] = {0, 0, 0, 0};
-  const int views = views_to_run(200);
+  constexpr int kAllViews = 200;
+  const int views = views_to_run(kAllViews);
   while (frames < views) {
     const SceneSpec spec = random_view(rng, k);
     const auto r = render(spec);
@@ -128,7 +130,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   // Wrong widths are the danger (a long reading flies the UAV too close): 82 of 93 readings
   // within 10 % today, 60 of 91 before a lit limb's outline and a leaning outline were told
   // apart.
-  if (views == 200) {
+  if (views == kAllViews) {
     EXPECT_GE(within_10, 76);
     EXPECT_GE(by_source[3], by_source[1]);
   }

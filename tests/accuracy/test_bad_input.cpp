@@ -33,11 +33,12 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(31);
   const char* kinds[] = {"black", "white", "noise", "sky only", "ground only"};
+  const int frames = views_to_run(400);
   for (int kind = 0; kind < 5; ++kind) {
     Navigator navigator;
     Tally t;
     cv::Mat grey(k.height, k.width, CV_8UC1);
-    for (int i = 0, frames = views_to_run(400); i < frames; ++i) {
+    for (int i = 0; i < frames; ++i) {
       if (kind == 0) grey.setTo(0);
       if (kind == 1) grey.setTo(255);
       if (kind == 2) cv::randu(grey, 0, 256);
