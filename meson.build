@@ -10,8 +10,8 @@ project('turbinenav', 'c', 'cpp',
     'b_ndebug=if-release',
   ])
 
-opencv_dep = dependency('opencv4')
-eigen_dep = dependency('eigen3')
+opencv_dep = dependency('opencv4', include_type : 'system')
+eigen_dep = dependency('eigen3', include_type : 'system')
 glib_dep = dependency('glib-2.0')
 
 public_inc = include_directories('include')

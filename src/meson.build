@@ -68,6 +68,7 @@ background_lib = static_library('turbinenav-background', 'scene/background.cpp',
   pic : true)
 
 turbinenav_core = static_library('turbinenav-core', core_sources,
+  cpp_pch : 'pch/core.hpp',
   link_whole : background_lib,
   include_directories : public_inc,
   dependencies : core_deps,
