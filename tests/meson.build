@@ -7,32 +7,50 @@ support_dep = declare_dependency(link_with : test_support,
   include_directories : include_directories('support'),
   dependencies : [core_dep, gtest_dep])
 
-# Fast unit tests, one per stage or module.
+# Fast unit tests, one per stage or module, with the gtest suites each file holds. They are one
+# program, so that gtest, OpenCV and Eigen are parsed once (its precompiled header); each test
+# runs that program on its own suites.
 unit_tests = {
-  'camera' : 'unit/test_camera.cpp',
-  'scene' : 'unit/test_scene.cpp',
-  'grey' : 'unit/test_grey.cpp',
-  'geometry' : 'unit/test_geometry.cpp',
-  'edges' : 'unit/test_edges.cpp',
-  'lines' : 'unit/test_lines.cpp',
-  'tower' : 'unit/test_tower.cpp',
-  'blades' : 'unit/test_blades.cpp',
-  'hub' : 'unit/test_hub.cpp',
-  'search' : 'unit/test_search.cpp',
-  'hard-cases' : 'unit/test_hard_cases.cpp',
-  'estimation' : 'unit/test_estimation.cpp',
-  'rotor-shape' : 'unit/test_rotor_shape.cpp',
-  'tracking' : 'unit/test_tracking.cpp',
-  'blade-chord' : 'unit/test_blade_chord.cpp',
-  'guidance' : 'unit/test_guidance.cpp',
-  'vehicle' : 'unit/test_vehicle.cpp',
-  'mavlink' : 'unit/test_mavlink.cpp',
-  'autopilot-session' : 'unit/test_autopilot_session.cpp',
+  'camera' : ['unit/test_camera.cpp', ['Camera']],
+  'scene' : ['unit/test_scene.cpp', ['Raster', 'Scene']],
+  'grey' : ['unit/test_grey.cpp', ['Grey']],
+  'geometry' : ['unit/test_geometry.cpp', ['Geometry']],
+  'edges' : ['unit/test_edges.cpp', ['Edges']],
+  'lines' : ['unit/test_lines.cpp', ['Lines']],
+  'tower' : ['unit/test_tower.cpp', ['Tower']],
+  'blades' : ['unit/test_blades.cpp', ['Blades']],
+  'hub' : ['unit/test_hub.cpp', ['Hub', 'HubBody', 'Spinner']],
+  'search' : ['unit/test_search.cpp', ['Search']],
+  'hard-cases' : ['unit/test_hard_cases.cpp', ['HardCases']],
+  'estimation' : ['unit/test_estimation.cpp', ['Estimation']],
+  'rotor-shape' : ['unit/test_rotor_shape.cpp', ['RotorShape']],
+  'tracking' : ['unit/test_tracking.cpp',
+    ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],
+  'blade-chord' : ['unit/test_blade_chord.cpp', ['BladeChord']],
+  'guidance' : ['unit/test_guidance.cpp', ['Guidance']],
+  'vehicle' : ['unit/test_vehicle.cpp', ['Vehicle']],
+  'mavlink' : ['unit/test_mavlink.cpp', ['Mavlink']],
+  'autopilot-session' : ['unit/test_autopilot_session.cpp', ['AutopilotSession']],
 }
-foreach name, source : unit_tests
-  exe = executable('test-' + name, source, dependencies : [support_dep])
-  test(name, exe, suite : 'unit', timeout : 120)
+unit_sources = []
+foreach name, file_and_suites : unit_tests
+  unit_sources += file_and_suites[0]
 endforeach
+unit_program = executable('test-unit', unit_sources, dependencies : [support_dep],
+  cpp_pch : 'pch/unit.hpp')
+all_unit_suites = []
+foreach name, file_and_suites : unit_tests
+  suites = []
+  foreach suite : file_and_suites[1]
+    suites += suite + '.*'
+  endforeach
+  all_unit_suites += file_and_suites[1]
+  test(name, unit_program, args : ['--gtest_filter=' + ':'.join(suites)], suite : 'unit',
+    timeout : 120)
+endforeach
+# A suite the list above misses would never run: the program's suites must be exactly those.
+test('unit-suites', find_program('unit/check_suites.sh'), args : [unit_program] + all_unit_suites,
+  suite : 'unit', timeout : 30)
 
 # Over hundreds of rendered frames; prints its figures. Under the sanitizers it is the longest
 # test after the closed loop, and starts beside it.
