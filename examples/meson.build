@@ -17,7 +17,7 @@ test('examples', find_program('test_examples.sh'),
   args : [read_meta.full_path(), meson.current_source_dir() / 'pipelines',
     meson.current_build_dir() / 'examples-out'],
   depends : [read_meta, gst_plugin], env : gst_script_env, suite : 'gst', timeout : 300,
-  is_parallel : false)
+  is_parallel : false, priority : sanitized ? sanitized_first['examples'] : 0)
 
 # The main job: the closed-loop flight through the elements.
 flight = executable('turbinenav-flight', 'flight.cpp', dependencies : [gst_dep])

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-asan/): any invalid access, leak or undefined behaviour fails the test
-# it happens in. The in-process closed loop flies only its first start (under
-# the sanitizers a flight costs 5x its time), beside the other tests. Left out:
+# it happens in. The in-process closed loop flies one start, 30 s long but through every task
+# (under the sanitizers a flight costs 5x its time), beside the other tests. Left out:
 # the real-time pipeline flights (their timing, not their code, is what slows)
 # and the plots' sample flight (the same in-process loop, then Python). One file is
 # built without ASan, UBSan kept: the renderer's per-pixel sky and ground shading
@@ -23,7 +23,7 @@ scripts/test-deps.sh build-asan
 export ASAN_OPTIONS=detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan-suite.supp:print_suppressions=0
-export TURBINENAV_CLOSED_LOOP_RUNS=1 TURBINENAV_TEST_VIEWS_PERCENT=35
+export TURBINENAV_CLOSED_LOOP_RUNS=1 TURBINENAV_CLOSED_LOOP_FIRST=15 TURBINENAV_TEST_VIEWS_PERCENT=35
 rm -f build-asan/gst-test-registry.bin
 status=0
 if (($# > 0)); then

@@ -46,28 +46,26 @@ foreach name, file_and_suites : unit_tests
   endforeach
   all_unit_suites += file_and_suites[1]
   test(name, unit_program, args : ['--gtest_filter=' + ':'.join(suites)], suite : 'unit',
-    timeout : 120)
+    timeout : 120, priority : sanitized ? sanitized_first.get(name, 0) : 0)
 endforeach
 # A suite the list above misses would never run: the program's suites must be exactly those.
 test('unit-suites', find_program('unit/check_suites.sh'), args : [unit_program] + all_unit_suites,
   suite : 'unit', timeout : 30)
 
-# Over hundreds of rendered frames; prints its figures. Under the sanitizers it is the longest
-# test after the closed loop, and starts beside it.
+# Over hundreds of rendered frames; prints its figures.
 accuracy = executable('test-accuracy', 'accuracy/test_accuracy.cpp', dependencies : [support_dep])
 test('accuracy', accuracy, suite : 'accuracy', timeout : 900, verbose : true,
-  priority : sanitized ? 5 : 0)
+  priority : sanitized ? sanitized_first['accuracy'] : 0)
 test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
     dependencies : [support_dep]),
   suite : 'accuracy', timeout : 900, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
-# both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests,
-# started first: it is their longest.
+# both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests.
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
   dependencies : [support_dep, dependency('threads')])
 test('closed-loop', closed_loop, suite : 'sim', timeout : 1500, verbose : true,
-  is_parallel : sanitized, priority : sanitized ? 10 : 0)
+  is_parallel : sanitized, priority : sanitized ? sanitized_first['closed-loop'] : 0)
 
 if get_option('benchmarks')
   benchmark_dep = dependency('benchmark')
@@ -108,14 +106,15 @@ util_dep = meson.get_compiler('cpp').find_library('util')  # openpty
 foreach name, source : gst_tests
   exe = executable('test-' + name, source,
     dependencies : [gst_support_dep, util_dep, dependency('threads')])
-  test(name, exe, suite : 'gst', timeout : 300, env : gst_test_env, depends : [gst_plugin])
+  test(name, exe, suite : 'gst', timeout : 300, env : gst_test_env, depends : [gst_plugin],
+    priority : sanitized ? sanitized_first.get(name, 0) : 0)
 endforeach
 
 test('install', find_program('install/test_install.sh'),
   args : [meson.project_build_root(), meson.project_source_root(),
     meson.project_build_root() / 'install-stage'],
   depends : [gst_plugin, meta_lib], env : gst_script_env, suite : 'gst', timeout : 300,
-  is_parallel : false)
+  is_parallel : false, priority : sanitized ? sanitized_first['install'] : 0)
 
 if get_option('benchmarks')
   executable('bench-element', 'bench/bench_element.cpp',

@@ -27,17 +27,20 @@ struct Flight {
 }  // namespace
 
 TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
-  // TURBINENAV_CLOSED_LOOP_RUNS sets how many: fewer in the sanitizers' run, which is 3x
-  // slower; up to 50 (issue 3's count, 20 minutes here) outside CI. The first 12 starts are the
-  // same whatever the count.
+  // TURBINENAV_CLOSED_LOOP_RUNS sets how many: up to 50 (issue 3's count, 20 minutes here)
+  // outside CI. The first 12 starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
+  // skips to a later start: the sanitizers' run, 3x slower, flies one short flight that still
+  // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s).
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
+  const char* first_env = std::getenv("TURBINENAV_CLOSED_LOOP_FIRST");
   const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 12;
+  const int first = first_env ? std::clamp(std::atoi(first_env), 0, 49) : 0;
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
-  const std::vector<LoopFlight> flights = random_loop_flights(kRuns);
+  const std::vector<LoopFlight> flights = random_loop_flights(first + kRuns);
   for (int i = 0; i < kRuns; ++i)
-    runs[i].flight = flights[i];
+    runs[i].flight = flights[first + i];
   // Two workers, the machine's two cores, each taking the next start when it is free: a failed
   // start flies the whole time limit, five times an arrival's.
   std::atomic<int> next{0};
@@ -71,12 +74,12 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
         "run %2d: start %4.1f m %+5.1f deg, camera %+5.1f deg off | %s after %5.1f s: %5.1f m "
         "%+5.1f deg "
         "(%s), clearance %4.1f m, detected %d/%d frames\n",
-        i, r.flight.start.distance_m, r.flight.start.yaw_deg, r.flight.start.heading_offset_deg,
-        ok ? "ARRIVED" : "failed ", r.result.time_s, r.result.final_distance_m,
-        r.result.final_yaw_deg, to_string(r.result.final_task), r.result.min_blade_clearance_m,
-        r.result.detections, r.result.frames);
-    EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << i;
-    EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << i;
+        first + i, r.flight.start.distance_m, r.flight.start.yaw_deg,
+        r.flight.start.heading_offset_deg, ok ? "ARRIVED" : "failed ", r.result.time_s,
+        r.result.final_distance_m, r.result.final_yaw_deg, to_string(r.result.final_task),
+        r.result.min_blade_clearance_m, r.result.detections, r.result.frames);
+    EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << first + i;
+    EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << first + i;
   }
   std::sort(times.begin(), times.end());
   std::printf(
@@ -86,7 +89,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   // Today's level as a guard, only ever raised: 9 of 12 since session 22's tower sized by the
   // last range through a search (8 since session 13's range from the blades' chord, 6 before).
   // A shortened run (the sanitizers') checks the safety of its flights only.
-  if (kRuns == 12) {
+  if (first == 0 && kRuns == 12) {
     EXPECT_GE(arrived, 9);
   }
 }
