@@ -60,7 +60,7 @@ core_deps = [opencv_dep, eigen_dep, glib_dep]
 # The renderer's per-pixel sky and ground shading is built without AddressSanitizer (UBSan stays):
 # its only memory accesses are masked texture lookups and the rows of the image it sized itself,
 # and the instrumented Eigen temporaries of every pixel were 64 % of a sanitized test's time
-# (test-scene, perf). Without them the sanitized suite takes 352 s instead of 672 s.
+# (the scene test, perf). Without them the sanitized suite takes 352 s instead of 672 s.
 background_lib = static_library('turbinenav-background', 'scene/background.cpp',
   include_directories : public_inc,
   dependencies : core_deps,
