@@ -21,10 +21,10 @@ sanitizers = get_option('b_sanitize') == 'none' ? [] : get_option('b_sanitize').
 sanitized = sanitizers.length() > 0
 # Under the sanitizers the suite takes minutes on two cores, and meson starts tests in priority
 # order: first the tests that must run alone (started later, they wait for the others to end,
-# one core idle), then the one that mostly waits on its timeouts, then the longest (a sanitized
-# run's durations, 28-81 s). A long test started last runs on alone.
+# one core idle), then the one that mostly waits on its timeouts, then the longest, longest first
+# (a sanitized run's durations, 39-85 s). A long test started last runs on alone.
 sanitized_first = {'examples' : 40, 'install' : 30, 'mavlinksink' : 20, 'blade-chord' : 12,
-  'closed-loop' : 10, 'search' : 8, 'accuracy' : 5}
+  'closed-loop' : 10, 'search' : 8, 'accuracy' : 5, 'pipelines' : 4}
 
 # libFuzzer targets (tests/fuzz) need clang; everything is built with its
 # coverage instrumentation so that the fuzzers see into the core and the plugin.
