@@ -29,7 +29,7 @@ struct Flight {
 TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   // TURBINENAV_CLOSED_LOOP_RUNS sets how many: up to 50 (issue 3's count, 20 minutes here)
   // outside CI. The first 12 starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
-  // skips to a later start: the sanitizers' run, 3x slower, flies one short flight that still
+  // skips to a later start: the sanitizers' run, 5x slower, flies one short flight that still
   // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s).
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
   const char* first_env = std::getenv("TURBINENAV_CLOSED_LOOP_FIRST");
@@ -63,6 +63,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   double min_clearance = 1e9;
   for (int i = 0; i < kRuns; ++i) {
     const Flight& r = runs[i];
+    const int start = first + i;
     const bool ok =
         r.result.arrived &&
         std::abs(r.result.final_distance_m - params.navigator.guidance.desired_distance_m) <= 1.5 &&
@@ -74,12 +75,12 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
         "run %2d: start %4.1f m %+5.1f deg, camera %+5.1f deg off | %s after %5.1f s: %5.1f m "
         "%+5.1f deg "
         "(%s), clearance %4.1f m, detected %d/%d frames\n",
-        first + i, r.flight.start.distance_m, r.flight.start.yaw_deg,
-        r.flight.start.heading_offset_deg, ok ? "ARRIVED" : "failed ", r.result.time_s,
-        r.result.final_distance_m, r.result.final_yaw_deg, to_string(r.result.final_task),
-        r.result.min_blade_clearance_m, r.result.detections, r.result.frames);
-    EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << first + i;
-    EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << first + i;
+        start, r.flight.start.distance_m, r.flight.start.yaw_deg, r.flight.start.heading_offset_deg,
+        ok ? "ARRIVED" : "failed ", r.result.time_s, r.result.final_distance_m,
+        r.result.final_yaw_deg, to_string(r.result.final_task), r.result.min_blade_clearance_m,
+        r.result.detections, r.result.frames);
+    EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << start;
+    EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << start;
   }
   std::sort(times.begin(), times.end());
   std::printf(
