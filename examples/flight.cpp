@@ -93,12 +93,13 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(o.out);
   char desc[2048];
+  // turbinenav's turbine defaults are turbinesrc's; its data sheet adds the spinner (1.7 m radius).
   std::snprintf(desc, sizeof desc,
                 "turbinesrc sim=true port=%d start-distance=%.2f start-yaw=%.2f start-heading=%.2f "
                 "seed=%llu wind=%.2f trajectory-location=%s/trajectory.csv ! "
                 "video/x-raw,width=480,height=270,framerate=10/1 ! "
                 "turbinenav name=nav overlay=true updates=every-frame commands-flown=true "
-                "desired-distance=%.1f "
+                "desired-distance=%.1f spinner-diameter=3.4 "
                 "telemetry-location=%s/telemetry.jsonl ! tee name=t "
                 "t. ! queue ! mavlinksink device=udp://127.0.0.1:%d "
                 "t. ! queue max-size-buffers=30 ! videoconvert ! vp8enc deadline=1 cpu-used=8 "

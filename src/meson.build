@@ -35,6 +35,7 @@ core_sources = files(
   'estimation/range.cpp',
   'estimation/tower_edges.cpp',
   'estimation/rotor_shape_yaw.cpp',
+  'estimation/spinner_range.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
   'autopilot/session.cpp',

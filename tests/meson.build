@@ -24,6 +24,7 @@ unit_tests = {
   'hard-cases' : ['unit/test_hard_cases.cpp', ['HardCases']],
   'estimation' : ['unit/test_estimation.cpp', ['Estimation']],
   'rotor-shape' : ['unit/test_rotor_shape.cpp', ['RotorShape']],
+  'spinner-range' : ['unit/test_spinner_range.cpp', ['SpinnerRange']],
   'tracking' : ['unit/test_tracking.cpp',
     ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],
   'blade-chord' : ['unit/test_blade_chord.cpp', ['BladeChord']],

@@ -37,6 +37,10 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      FIELD(double, nav.turbine.hub_offset)},
     {"blade-length", "Rotor centre to blade tip (m)", 1.0, 200.0,
      FIELD(double, nav.turbine.blade_length)},
+    {"spinner-diameter",
+     "Widest diameter of the spinner (nose cone, m): a range where the tower's width is hidden; "
+     "0 = not known",
+     0.0, 30.0, FIELD(double, nav.turbine.spinner_diameter)},
     // Edges.
     {"blur-sigma", "Gaussian smoothing before Canny (px); 0 = none", 0.0, 10.0,
      FIELD(double, nav.detector.edges.blur_sigma)},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -56,18 +57,43 @@ void Navigator::hold(HeldEstimate& held, const ScalarFilter& filter, double time
     held.reset();
 }
 
-void Navigator::read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera) {
+void Navigator::read_yaw_from_one_edge(const Detection& d, double roll_deg, double pitch_deg,
+                                       const Intrinsics& work_camera) {
   const TowerEdges& edges = estimate_.tower_edges;
   const Tower* tower = d.tower();
-  if (!tower || edges.left.ok() == edges.right.ok() || !std::isfinite(yaw_.value())) return;
+  if (!tower || edges.left.ok() == edges.right.ok()) return;
   // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`.
   const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
   const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
   const bool sided = estimate_.single_edge_as_left.ok() && estimate_.single_edge_as_right.ok();
-  YawEstimate y = relative_yaw_from_one_edge(
-      d.hub, estimate_.hub_sigma_px, sided ? estimate_.single_edge_as_left : edge,
-      sided ? estimate_.single_edge_as_right : edge, side, held_range_.value(), held_range_.sigma(),
-      yaw_.value(), yaw_.sigma(), work_camera, params_.turbine, params_.one_edge_yaw);
+  auto read = [&](double known_deg, double known_sigma_deg) {
+    return relative_yaw_from_one_edge(
+        d.hub, estimate_.hub_sigma_px, sided ? estimate_.single_edge_as_left : edge,
+        sided ? estimate_.single_edge_as_right : edge, side, held_range_.value(),
+        held_range_.sigma(), known_deg, known_sigma_deg, work_camera, params_.turbine,
+        params_.one_edge_yaw);
+  };
+  YawEstimate y;
+  if (std::isfinite(yaw_.value())) {
+    y = read(yaw_.value(), yaw_.sigma());
+  } else if (estimate_.blade_count == 3) {
+    // No yaw known yet: the rotor's shape on each side of the axis stands in for it, and the
+    // edge's reading must agree with exactly one of the two.
+    int agreeing = 0;
+    for (const int sign : {+1, -1}) {
+      const RotorShapeYaw shape =
+          yaw_from_rotor_shape(estimate_.blades_deg, d.hub, roll_deg, pitch_deg, work_camera,
+                               estimate_.blade_sigma_deg, sign);
+      if (!shape.ok() || shape.sigma_deg > params_.shape_yaw_max_sigma_deg ||
+          shape.rms_deg > params_.shape_yaw_max_rms_sigmas * estimate_.blade_sigma_deg)
+        continue;
+      const YawEstimate reading = read(shape.yaw_deg, shape.sigma_deg);
+      if (!reading.ok()) continue;
+      y = reading;
+      ++agreeing;
+    }
+    if (agreeing != 1) return;
+  }
   if (!y.ok()) return;
   // The gap's model error, as where both edges are seen (combine_yaw).
   y.sigma_deg = std::hypot(y.sigma_deg, params_.estimator.gap_model_sigma_deg);
@@ -107,6 +133,30 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
   if (tower.ok() && !(estimate_.range.distance_m == tower.distance_m))
     estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
                               params_.turbine, params_.estimator);
+}
+
+void Navigator::range_from_spinner_outline(const Detection& d, double roll_deg, double pitch_deg,
+                                           const Intrinsics& work_camera) {
+  // The spinner's outline reads the range to a percent or two where the chords drift by several
+  // with the view: it stands in for them too.
+  const bool from_chords =
+      estimate_.range.ok() && std::strcmp(estimate_.range.reason, "blade-chord") == 0;
+  if ((estimate_.range.ok() && !from_chords) || !tracker_.measured()) return;
+  const RangeEstimate spinner = range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
+                                                   params_.turbine, params_.spinner_range);
+  if (!spinner.ok()) return;
+  estimate_.range = spinner;
+  // A pair of edges refused for the range (leaning, one a blade's) may still be the tower's:
+  // when its width is the one the spinner's range gives the tower, its axis reads the yaw.
+  const TowerEdges& edges = estimate_.tower_edges;
+  if (estimate_.yaw.ok() || !edges.ok() || !std::isfinite(d.hub.y)) return;
+  const double expected_px =
+      work_camera.fx * params_.turbine.tower_top_diameter / spinner.distance_m;
+  if (std::abs(edges.width_at(d.hub.y) / expected_px - 1.0) >
+      params_.spinner_range.max_width_mismatch)
+    return;
+  estimate_.yaw = frame_yaw(d, estimate_, spinner, roll_deg, pitch_deg, work_camera,
+                            params_.turbine, params_.estimator);
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
@@ -192,6 +242,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
+  range_from_spinner_outline(d, roll_deg, pitch_deg, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold(held_range_, distance_, time_s, distance_rate * dt);
@@ -201,7 +252,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     last_held_range_time_s_ = time_s;
   }
 
-  if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, work_camera);
+  if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, roll_deg, pitch_deg, work_camera);
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_rotor_shape(d, roll_deg, pitch_deg, work_camera);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
               std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);

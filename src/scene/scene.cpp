@@ -54,6 +54,7 @@ TurbineModel TurbineSpec::data_sheet() const {
   m.tower_height = tower_height;
   m.hub_offset = hub_offset;
   m.blade_length = blade_length;
+  m.spinner_diameter = 2.0 * spinner_radius;
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include "accuracy_table.hpp"
 #include "rendered.hpp"
 #include "turbinenav/estimation/estimator.hpp"
+#include "turbinenav/estimation/spinner_range.hpp"
 #include "view_count.hpp"
 
 using namespace turbinenav;
@@ -79,8 +80,8 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(4242);
   Detector detector;
-  std::vector<double> range_errors, yaw_errors;
-  int frames = 0, signs = 0, signs_right = 0;
+  std::vector<double> range_errors, yaw_errors, spinner_errors;
+  int frames = 0, signs = 0, signs_right = 0, spinner_without_tower = 0;
   int by_source[4] = {0, 0, 0, 0};
   constexpr int kAllViews = 200;
   const int views = views_to_run(kAllViews);
@@ -95,6 +96,14 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
                        spec.pose.pitch_deg, k, spec.turbine.data_sheet());
     if (e.range.ok())
       range_errors.push_back(100.0 * std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0));
+    // The second range cue, on the frame's own yaw as the navigator reads it on its filtered one.
+    const RangeEstimate spinner = range_from_spinner(d.spinner, spec.pose.pitch_deg, e.yaw.yaw_deg,
+                                                     k, spec.turbine.data_sheet());
+    if (spinner.ok()) {
+      spinner_errors.push_back(100.0 *
+                               std::abs(spinner.distance_m / r.truth.distance_tower_m - 1.0));
+      spinner_without_tower += !e.range.ok();
+    }
     if (e.yaw.ok()) {
       ++by_source[static_cast<int>(e.yaw.source)];
       yaw_errors.push_back(std::abs(e.yaw.yaw_deg - r.truth.yaw_deg));
@@ -124,6 +133,16 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
       signs);
   std::printf("yaw from the gap alone %d, the rotor's shape alone %d, both combined %d\n",
               by_source[1], by_source[2], by_source[3]);
+  ASSERT_FALSE(spinner_errors.empty());
+  std::sort(spinner_errors.begin(), spinner_errors.end());
+  const auto spinner_within_10 = std::count_if(spinner_errors.begin(), spinner_errors.end(),
+                                               [](double e) { return e <= 10.0; });
+  std::printf(
+      "distance from the spinner on %zu frames (%d without the tower's): median error %.2f %%, "
+      "within 10 %% on %td\n",
+      spinner_errors.size(), spinner_without_tower, spinner_errors[spinner_errors.size() / 2],
+      spinner_within_10);
+  EXPECT_LE(spinner_errors[spinner_errors.size() / 2], 3.0);
   // Issue 3's targets are medians of 5 % and 3 degrees. The gap alone gives
   // 2.93 degrees here; with the rotor's shape 1.92 (1.61 and 2.06 on seeds 99 and 2027).
   EXPECT_LE(range_median, 5.0);

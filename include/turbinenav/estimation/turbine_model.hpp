@@ -10,6 +10,8 @@ struct TurbineModel {
   double tower_height = 80.0;        // ground to tower top, m
   double hub_offset = 5.5;     // tower axis -> rotor centre, horizontally (the paper's Δp), m
   double blade_length = 40.0;  // rotor centre -> blade tip, m
+  // The spinner's (nose cone's) widest diameter, m; 0 when the data sheet does not give it.
+  double spinner_diameter = 0.0;
 
   // Diameter growth per metre down from the top.
   double taper() const { return (tower_base_diameter - tower_top_diameter) / tower_height; }

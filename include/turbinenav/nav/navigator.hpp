@@ -11,6 +11,7 @@
 
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/one_edge_yaw.hpp"
+#include "turbinenav/estimation/spinner_range.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/scene/camera.hpp"
@@ -51,6 +52,7 @@ struct NavigatorParams {
   // ranges while the track holds, gives the range.
   BladeChordScaleParams blade_chord;
   OneEdgeYawParams one_edge_yaw;
+  SpinnerRangeParams spinner_range;  // where neither the tower nor the chords give a range
   // Where the rotor is seen without the tower, its shape gives |yaw| and the yaw filter its
   // sign, only where the filter is this many sigmas and degrees from 0 (the shape cannot
   // tell +yaw from -yaw, and near 0 it is blind).
@@ -145,11 +147,14 @@ class Navigator {
  private:
   // Carries `filter`'s value on in `held` while the track holds (HeldEstimate).
   void hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change);
-  void read_yaw_from_one_edge(const Detection& d, const Intrinsics& work_camera);
+  void read_yaw_from_one_edge(const Detection& d, double roll_deg, double pitch_deg,
+                              const Intrinsics& work_camera);
   void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
                                  const Intrinsics& work_camera);
   void range_from_blade_chord(double time_s, const Detection& d, double roll_deg, double pitch_deg,
                               const Intrinsics& work_camera);
+  void range_from_spinner_outline(const Detection& d, double roll_deg, double pitch_deg,
+                                  const Intrinsics& work_camera);
 
   NavigatorParams params_;
   Detector detector_;
