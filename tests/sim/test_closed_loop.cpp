@@ -87,10 +87,11 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level as a guard, only ever raised: 9 of 12 since session 22's tower sized by the
-  // last range through a search (8 since session 13's range from the blades' chord, 6 before).
+  // Today's level as a guard, only ever raised: 10 of 12 since session 26's range from the
+  // spinner (9 since session 22's tower sized by the last range through a search, 8 since
+  // session 13's range from the blades' chord, 6 before).
   // A shortened run (the sanitizers') checks the safety of its flights only.
   if (first == 0 && kRuns == 12) {
-    EXPECT_GE(arrived, 9);
+    EXPECT_GE(arrived, 10);
   }
 }
