@@ -1,6 +1,6 @@
 #include "turbinenav/estimation/spinner_range.hpp"
 
-#include <algorithm>
+#include <cmath>
 
 #include "turbinenav/angles.hpp"
 
