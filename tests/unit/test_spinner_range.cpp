@@ -60,37 +60,54 @@ TEST(SpinnerRange, NoDiameterInTheDataSheetOrNoOutlineIsNoRange) {
   EXPECT_FALSE(range_from_spinner(none, 0.0, 0.0, k, model).ok());
 }
 
+namespace {
+
+struct Hover {
+  NavFrame last;
+  YawEstimate last_fresh_yaw;  // the yaw read on the last frame the track took
+  GroundTruth truth;
+};
+
+// A closed-loop flight's pose held for 4 s of 10 Hz frames, rendered level, through a navigator.
+Hover hover(const LoopFlight& flight, const Eigen::Vector3d& position, double heading_deg,
+            int first_seed, const NavigatorParams& params) {
+  Navigator navigator(params);
+  Hover h;
+  for (int i = 0; i < 40; ++i) {
+    SceneSpec spec = flight.scene;
+    spec.pose.position = position;
+    spec.pose.heading_deg = heading_deg;
+    spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
+    spec.seed = first_seed + i;
+    const test::Rendered r = test::render(spec);
+    navigator.process(r.grey, 0.1 * i, 0.0, 0.0, spec.intrinsics);
+    h.truth = r.truth;
+    if (navigator.last().fresh) h.last_fresh_yaw = navigator.estimate().yaw;
+  }
+  h.last = navigator.last();
+  return h;
+}
+
+}  // namespace
+
 TEST(SpinnerRange, ANavigatorHasARangeWhereTheBladePointingDownHidesTheTower) {
   // Closed-loop flight 13 holding in T2 48.5 m out, 5 deg off the axis: the blade pointing down
   // stands in front of the whole tower in view, which gives no range (session 25: it held there
   // until the time ran out).
   const LoopFlight flight = random_loop_flights(14)[13];
-  auto run = [&](const NavigatorParams& p, double& truth_m) {
-    Navigator navigator(p);
-    for (int i = 0; i < 40; ++i) {
-      SceneSpec spec = flight.scene;
-      spec.pose.position = Eigen::Vector3d(-27.855, 39.647, 84.052);
-      spec.pose.heading_deg = 145.11;
-      spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
-      spec.seed = 11 + i;
-      const test::Rendered r = test::render(spec);
-      navigator.process(r.grey, 0.1 * i, 0.0, 0.0, spec.intrinsics);
-      truth_m = r.truth.distance_tower_m;
-    }
-    return navigator.last();
-  };
+  const Eigen::Vector3d position(-27.855, 39.647, 84.052);
   NavigatorParams p;
   p.turbine = flight.scene.turbine.data_sheet();
-  double truth_m = NAN;
-  const NavFrame with_spinner = run(p, truth_m);
-  std::printf("at %.1f m: %.2f m (sigma %.2f)\n", truth_m, with_spinner.distance_m,
-              with_spinner.distance_sigma_m);
-  ASSERT_TRUE(with_spinner.fresh);
-  EXPECT_NEAR(with_spinner.distance_m / truth_m, 1.0, 0.03);
+  const Hover with_spinner = hover(flight, position, 145.11, 11, p);
+  const double truth_m = with_spinner.truth.distance_tower_m;
+  std::printf("at %.1f m: %.2f m (sigma %.2f)\n", truth_m, with_spinner.last.distance_m,
+              with_spinner.last.distance_sigma_m);
+  ASSERT_TRUE(with_spinner.last.fresh);
+  EXPECT_NEAR(with_spinner.last.distance_m / truth_m, 1.0, 0.03);
   p.turbine.spinner_diameter = 0.0;
-  const NavFrame without = run(p, truth_m);
-  ASSERT_TRUE(without.fresh);
-  EXPECT_FALSE(std::isfinite(without.distance_m));
+  const Hover without = hover(flight, position, 145.11, 11, p);
+  ASSERT_TRUE(without.last.fresh);
+  EXPECT_FALSE(std::isfinite(without.last.distance_m));
 }
 
 TEST(SpinnerRange, OneTowerEdgeOnTheSpinnersRangeGivesTheFirstYawByTheRotorsShape) {
@@ -98,31 +115,17 @@ TEST(SpinnerRange, OneTowerEdgeOnTheSpinnersRangeGivesTheFirstYawByTheRotorsShap
   // front of the tower's right edge, so neither the tower's width nor the gap is measured. With
   // the spinner's range but no yaw known it held in T2 for 120 s.
   const LoopFlight flight = random_loop_flights(29)[28];
-  auto run = [&](const NavigatorParams& p, double& truth_deg, YawEstimate& last) {
-    Navigator navigator(p);
-    for (int i = 0; i < 40; ++i) {
-      SceneSpec spec = flight.scene;
-      spec.pose.position = Eigen::Vector3d(3.021, 45.662, 82.828);
-      spec.pose.heading_deg = 187.97;
-      spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
-      spec.seed = 3 + i;
-      const test::Rendered r = test::render(spec);
-      navigator.process(r.grey, 0.1 * i, 0.0, 0.0, spec.intrinsics);
-      truth_deg = r.truth.yaw_deg;
-      if (navigator.last().fresh) last = navigator.estimate().yaw;
-    }
-    return navigator.last();
-  };
+  const Eigen::Vector3d position(3.021, 45.662, 82.828);
   NavigatorParams p;
   p.turbine = flight.scene.turbine.data_sheet();
-  double truth_deg = NAN;
-  YawEstimate last;
-  const NavFrame f = run(p, truth_deg, last);
-  std::printf("at %+.1f deg: %+.1f deg (sigma %.1f)\n", truth_deg, f.yaw_deg, f.yaw_sigma_deg);
-  ASSERT_TRUE(std::isfinite(f.yaw_deg));
-  EXPECT_NEAR(f.yaw_deg, truth_deg, 3.0);
-  EXPECT_EQ(last.source, YawEstimate::Source::kOneEdge);
+  const Hover h = hover(flight, position, 187.97, 3, p);
+  const double truth_deg = h.truth.yaw_deg;
+  std::printf("at %+.1f deg: %+.1f deg (sigma %.1f)\n", truth_deg, h.last.yaw_deg,
+              h.last.yaw_sigma_deg);
+  ASSERT_TRUE(std::isfinite(h.last.yaw_deg));
+  EXPECT_NEAR(h.last.yaw_deg, truth_deg, 3.0);
+  EXPECT_EQ(h.last_fresh_yaw.source, YawEstimate::Source::kOneEdge);
   // Without a range the edge says nothing.
   p.turbine.spinner_diameter = 0.0;
-  EXPECT_FALSE(std::isfinite(run(p, truth_deg, last).yaw_deg));
+  EXPECT_FALSE(std::isfinite(hover(flight, position, 187.97, 3, p).last.yaw_deg));
 }
