@@ -60,8 +60,14 @@ Command Guidance::step(const GuidanceInput& in) {
                          : task_ == Task::kT3 || task_ == Task::kArrived
                              ? p.yaw_tolerance_deg * leave
                              : p.yaw_tolerance_deg;
+  // Arrived, a yaw only a sigma past the band is not yet evidence of drifting off: near the
+  // inspection point one tower edge often reads it a few degrees off, and the UAV would be sent
+  // sideways and back on readings as noisy as the band is wide.
+  const double yaw_off = task_ == Task::kArrived && in.yaw_sigma_deg > 0.0
+                             ? std::abs(in.yaw_deg) - in.yaw_sigma_deg
+                             : std::abs(in.yaw_deg);
   // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
-  const bool misaligned = !std::isfinite(in.yaw_deg) || std::abs(in.yaw_deg) > yaw_tol;
+  const bool misaligned = !std::isfinite(in.yaw_deg) || yaw_off > yaw_tol;
   const double dist_tol =
       task_ == Task::kArrived ? p.distance_tolerance_m * leave : p.distance_tolerance_m;
   const double distance_error = in.distance_m - p.desired_distance_m;
@@ -70,9 +76,11 @@ Command Guidance::step(const GuidanceInput& in) {
   // point: it lags a new level, or has blended two (a yaw of either sign), and its value is
   // then one nobody measured. That keeps the UAV from arriving, not on the move: one noisy
   // reading must not send an approach back to T2.
-  const bool latest_disagree =
-      std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave ||
-      std::abs(in.distance_last_measured_m - p.desired_distance_m) > p.distance_tolerance_m * leave;
+  // Nor, once arrived, one reading that disagrees: the filter moves if more follow.
+  const bool latest_disagree = task_ != Task::kArrived &&
+                               (std::abs(in.yaw_last_measured_deg) > p.yaw_tolerance_deg * leave ||
+                                std::abs(in.distance_last_measured_m - p.desired_distance_m) >
+                                    p.distance_tolerance_m * leave);
   const bool unconfirmed = in.distance_measurements < p.min_arrival_measurements ||
                            in.yaw_measurements < p.min_arrival_measurements;
 

@@ -301,6 +301,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     in.held_yaw_sigma_deg = held_yaw_.sigma();
   }
   in.yaw_deg = f.yaw_deg;
+  in.yaw_sigma_deg = f.yaw_sigma_deg;
   in.distance_last_measured_m = distance_.last_used();
   in.yaw_last_measured_deg = yaw_.last_used();
   in.distance_measurements = distance_.measurements();

@@ -238,6 +238,31 @@ TEST(Guidance, AlignmentHasABandSoNoisyYawDoesNotChatter) {
   EXPECT_EQ(g.task(), Task::kT2);
 }
 
+TEST(Guidance, ArrivedLeavesOnlyForAYawASigmaPastTheBand) {
+  // Closed-loop flight 6 arrived 2.7 deg off the axis, then one tower edge read -5 deg for a
+  // while and the filter reached -7.5: T2 sent the UAV sideways from where it should have held.
+  auto with_sigma = [](double yaw, double sigma) {
+    GuidanceInput in = seen(0.0, 0.0, 30.0, yaw);
+    in.yaw_sigma_deg = sigma;
+    return in;
+  };
+  Guidance g;
+  g.step(with_sigma(3.0, 1.5));
+  ASSERT_EQ(g.task(), Task::kArrived);
+  const Command c = g.step(with_sigma(-7.5, 1.5));  // 6.0 a sigma nearer: inside the 6.5 band
+  EXPECT_EQ(g.task(), Task::kArrived);
+  EXPECT_FALSE(c.translates());
+  g.step(with_sigma(-8.5, 1.5));  // 7.0 a sigma nearer: surely off
+  EXPECT_EQ(g.task(), Task::kT2);
+  // Before arrival the sigma does not widen the band: the approach realigns at 6.5 as before.
+  Guidance approaching;
+  approaching.step(with_sigma(3.0, 1.5));
+  approaching.step(seen(0.0, 0.0, 35.0, 3.0));
+  ASSERT_EQ(approaching.task(), Task::kT3);
+  approaching.step(with_sigma(-7.5, 1.5));
+  EXPECT_EQ(approaching.task(), Task::kT2);
+}
+
 // A yaw filter that has just taken +7 and +9 after a run of -10 reads about +1: a value
 // nobody measured. Arrival waits for the measurements to agree (closed-loop flight 5 declared
 // ARRIVED on such a blend, 9 degrees off the axis).
@@ -261,9 +286,11 @@ TEST(Guidance, ArrivalWaitsForTheLatestMeasurementsToAgree) {
   blended.yaw_last_measured_deg = -6.0;  // within the band that keeps ARRIVED
   g.step(blended);
   EXPECT_EQ(g.task(), Task::kArrived);
-  blended.yaw_last_measured_deg = -7.0;
+  // Once arrived, one reading far off is not a reason to leave (flight 6 took -15 deg at a true
+  // -2.7 and left for T3, then T2): the filter moves if more follow.
+  blended.yaw_last_measured_deg = -15.0;
   g.step(blended);
-  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_EQ(g.task(), Task::kArrived);
   // The filter itself past the band: T2.
   blended.yaw_deg = -7.0;
   EXPECT_LT(g.step(blended).right, 0.0);

@@ -58,6 +58,8 @@ struct GuidanceInput {
   // for T1 and T2, and T3 approaches on it only to held_sigmas short of the desired distance.
   double held_distance_m = NAN, held_distance_sigma_m = NAN;
   double yaw_deg = NAN;  // filtered; NaN when unknown
+  // Its sigma: arrived, the UAV leaves for T2 only on a yaw a sigma outside the tolerance band.
+  double yaw_sigma_deg = NAN;
   // Likewise the yaw held on from before by the expected motion: T2 aligns on it only while
   // even a yaw held_sigmas nearer 0 is still outside the tolerance, and it never shows alignment.
   double held_yaw_deg = NAN, held_yaw_sigma_deg = NAN;
