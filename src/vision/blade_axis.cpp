@@ -14,9 +14,9 @@ namespace {
 constexpr int kMaxSamples = 512;
 constexpr int kMaxStations = 64;
 
-// Bilinear grey level; NaN outside the image.
+// Bilinear grey level; NaN outside the image (and at a NaN position).
 float sample(const cv::Mat& img, double x, double y) {
-  if (x < 0.0 || y < 0.0 || x > img.cols - 1.001 || y > img.rows - 1.001) return NAN;
+  if (!(x >= 0.0 && y >= 0.0 && x <= img.cols - 1.001 && y <= img.rows - 1.001)) return NAN;
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
   const uchar* r0 = img.ptr<uchar>(y0);
@@ -90,6 +90,10 @@ double axis_angle_deg(const BladeAxis& axis) {
 
 bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, double scale_px,
                     const BladeAxisParams& p, BladeAxis& axis) {
+  // A hub or scale not known (NaN) places no profile: none is sampled at garbage positions.
+  if (!std::isfinite(hub.x) || !std::isfinite(hub.y) || !std::isfinite(angle_deg) ||
+      !(scale_px > 0.0 && scale_px < 1e6) || smoothed.empty())
+    return false;
   const double a = angle_deg * CV_PI / 180.0;
   const cv::Point2d dir(std::sin(a), -std::cos(a));
   const cv::Point2d normal(-dir.y, dir.x);

@@ -106,6 +106,21 @@ TEST(Hub, BladeAxisFitIsSubPixelOnADrawnBlade) {
   EXPECT_NEAR(crossing.y, hub.y, 0.25);
 }
 
+TEST(Hub, NoBladeAxisFromAnUnknownHubOrScale) {
+  // Called with the scale of a detection that found no tower (NaN), the fit used to sample at
+  // positions cast from NaN and crashed (found by a replay probe, session 27).
+  cv::Mat img(270, 480, CV_8UC1, cv::Scalar(90));
+  cv::line(img, {240, 135}, {400, 40}, cv::Scalar(200), 12);
+  BladeAxis axis;
+  for (const double bad : {double(NAN), double(INFINITY), -double(INFINITY), 1e12, 0.0, -5.0}) {
+    EXPECT_FALSE(fit_blade_axis(img, {240, 135}, 60.0, bad, BladeAxisParams{}, axis)) << bad;
+    EXPECT_FALSE(fit_blade_axis(img, {bad, 135}, 60.0, 12.0, BladeAxisParams{}, axis)) << bad;
+    EXPECT_FALSE(fit_blade_axis(img, {240, 135}, bad, 12.0, BladeAxisParams{}, axis)) << bad;
+  }
+  EXPECT_FALSE(fit_blade_axis(cv::Mat(), {240, 135}, 60.0, 12.0, BladeAxisParams{}, axis));
+  EXPECT_TRUE(fit_blade_axis(img, {240, 135}, 59.0, 12.0, BladeAxisParams{}, axis));
+}
+
 TEST(Hub, BladeAxisFitIgnoresProfilesThatBracketSomethingElse) {
   // Near the hub something brighter beside a dull blade (the nacelle's flank,
   // the tower): there the profiles across the blade bracket it instead; out on
