@@ -48,6 +48,8 @@ const char* to_string(DetectFailure failure) {
       return "no-hub-body";
     case DetectFailure::kTowerAboveHub:
       return "tower-above-hub";
+    case DetectFailure::kTooWeakToStart:
+      return "too-weak-to-start";
     case DetectFailure::kNoHub:
       return "no-hub";
   }
@@ -300,6 +302,14 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
                            r.spinner))
     r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
+  const bool tracked = std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y);
+  if (params_.weak_rotor_needs_track && !tracked && r.tower_index >= 0 && !tower.two_edges &&
+      r.blades.size() < 3 && !std::isfinite(r.spinner.radius_px)) {
+    r.failure = DetectFailure::kTooWeakToStart;
+    r.axes.clear();
+    r.spinner = {};
+    return false;
+  }
   return true;
 }
 

@@ -312,6 +312,7 @@ TEST(Hub, NoRotorUnderWhichTheTowerGoesOnFarAboveTheHub) {
   const auto r = render(view);
   DetectorParams lax;
   lax.max_tower_rise_widths = INFINITY;
+  lax.weak_rotor_needs_track = false;  // which refuses it too: two "blades" on one edge
   Detector detector(lax);
   const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
   ASSERT_TRUE(d.found) << "the scene no longer shows the case: " << to_string(d.failure);
@@ -319,6 +320,48 @@ TEST(Hub, NoRotorUnderWhichTheTowerGoesOnFarAboveTheHub) {
   EXPECT_GT(d.hub.y - d.tower()->top.y, 1.5 * d.scale_px);
   detector.set_params(DetectorParams{});
   EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
+}
+
+TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  DetectorParams lax;
+  lax.weak_rotor_needs_track = false;
+  // Structures seed 1, view 99: a lattice pylon's leg as a tower's one edge, two of its
+  // cross-arm braces as blades.
+  const SceneSpec pylon = test::structures_view(1, 99, k);
+  const auto p = render(pylon);
+  Detector detector(lax);
+  ASSERT_TRUE(detector.detect(p.grey, pylon.pose.roll_deg).found)
+      << "the scene no longer shows the case";
+  detector.set_params(DetectorParams{});
+  const Detection& refused = detector.detect(p.grey, pylon.pose.roll_deg);
+  EXPECT_FALSE(refused.found);
+  EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
+
+  // A turbine seen so (accuracy view 71 of seed 77): not started on, but kept by a track.
+  std::mt19937_64 rng(77);
+  SceneSpec view;
+  for (int i = 0; i <= 71; ++i)
+    view = random_view(rng, k);
+  const auto r = render(view);
+  detector.set_params(lax);
+  const Detection& lax_found = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(lax_found.found && lax_found.tower() && !lax_found.tower()->two_edges &&
+              lax_found.blades.size() == 2)
+      << "the view no longer shows the case";
+  // From scratch that rotor is refused; another tower candidate may still start a track.
+  detector.set_params(DetectorParams{});
+  const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
+  if (scratch.found) {
+    EXPECT_TRUE(!scratch.tower() || scratch.tower()->two_edges || scratch.blades.size() >= 3 ||
+                std::isfinite(scratch.spinner.radius_px));
+  }
+  SearchHint track;
+  track.hub = cv::Point2f(r.truth.hub_px.cast<float>().x() + 2.f, r.truth.hub_px.cast<float>().y());
+  track.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track);
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), 5.0);
 }
 
 TEST(Hub, ATowerMayRiseAboveTheHubAlongABladePointingUp) {
