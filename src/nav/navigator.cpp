@@ -208,6 +208,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
 
   SearchHint& hint = hint_;
   hint = SearchHint{};
+  hint.track = tracker_.valid();
   // The tower's width from the held range, coasting too, and for a while after the track is lost
   // (search_range_hint_s).
   double range = held_range_.value(), range_sigma = held_range_.sigma();

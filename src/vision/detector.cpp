@@ -302,7 +302,7 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
                            r.spinner))
     r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
-  const bool tracked = std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y);
+  const bool tracked = hint.track || (std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y));
   if (params_.weak_rotor_needs_track && !tracked && r.tower_index >= 0 && !tower.two_edges &&
       r.blades.size() < 3 && !std::isfinite(r.spinner.radius_px)) {
     r.failure = DetectFailure::kTooWeakToStart;

@@ -362,6 +362,13 @@ TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
   const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track);
   ASSERT_TRUE(kept.found) << to_string(kept.failure);
   EXPECT_LT(hub_error(kept, r.truth), 5.0);
+  // A track coasting over a missed frame has no predicted hub in the hint, but it is held.
+  SearchHint coasting;
+  coasting.track = true;
+  const Detection& continued = detector.detect(r.grey, view.pose.roll_deg, coasting);
+  ASSERT_TRUE(continued.found);
+  EXPECT_TRUE(continued.tower() && !continued.tower()->two_edges && continued.blades.size() == 2);
+  EXPECT_LT(hub_error(continued, r.truth), 3.0);
 }
 
 TEST(Hub, ATowerMayRiseAboveTheHubAlongABladePointingUp) {

@@ -139,6 +139,9 @@ struct SearchHint {
   // on the full-resolution image.
   bool coarse = false;
   cv::Point2f hub{NAN, NAN};  // the predicted hub: a second seed for the blade axes
+  // A track is held, measured or coasting: a rotor too weak to start one may continue it
+  // (DetectorParams::weak_rotor_needs_track).
+  bool track = false;
   // The tower's width at its top as the track's range puts it: the scale of the searches
   // when only one of its edges is seen (a blade in front, or a limb as grey as the ground),
   // instead of a fixed fraction of the frame that close up is far too small.
