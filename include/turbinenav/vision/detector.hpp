@@ -53,10 +53,10 @@ struct DetectorParams {
   // BladeAxis::solid), their axes crossing at it (with refine_with_axes;
   // without it, none).
   int min_blade_bodies = 2;
-  // A track is started on more than keeps it. Two blades meeting on one vertical edge is what a
-  // lattice pylon's cross-arms on a leg, or a guyed mast, look like (6 of the 14 structure
-  // scenes of seeds 1-10 that showed a hub, against 10 of 265 turbines found from scratch): without
-  // a track such a rotor needs its spinner's outline as well.
+  // A track is started on more than keeps it. Two blades meeting on one vertical edge is what
+  // a lattice pylon's cross-arms on a leg, or a guyed mast, look like (6 of the 14 structure
+  // scenes of seeds 1-10 that showed a hub, against 10 of 265 turbines found from scratch):
+  // without a track such a rotor needs a third blade or its spinner's outline as well.
   bool weak_rotor_needs_track = true;
   // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
   // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
