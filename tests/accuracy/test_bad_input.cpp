@@ -2,14 +2,22 @@
 // camera delivers them: nothing there may become a hub or a translation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "rendered.hpp"
+#include "turbinenav/estimation/tower_edges.hpp"
 #include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/vision/blade_axis.hpp"
+#include "turbinenav/vision/hub_body.hpp"
+#include "turbinenav/vision/spinner.hpp"
 #include "view_count.hpp"
 
 using namespace turbinenav;
@@ -92,4 +100,54 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
   // wants none: these only tighten.
   EXPECT_LE(scenes_with_hub, 1);
   EXPECT_EQ(t.translations, 0);
+}
+
+// The sub-pixel fits are public: called with a hub or a scale nobody measured (NaN, infinite,
+// absurd) they must claim nothing, and never sample the image at a position cast from garbage
+// (fit_blade_axis crashed on a NaN scale until session 27).
+TEST(BadInput, SubPixelFitsClaimNothingFromNonFiniteArguments) {
+  cv::Mat grey(270, 480, CV_8UC1, cv::Scalar(100));
+  cv::circle(grey, {240, 135}, 20, cv::Scalar(200), -1);
+  cv::line(grey, {240, 135}, {400, 40}, cv::Scalar(200), 12);
+  cv::line(grey, {200, 150}, {201, 269}, cv::Scalar(60), 3);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Blade> blades(2);
+  blades[0].angle_deg = 60.0;
+  blades[1].angle_deg = 300.0;
+  SpinnerFinder spinner_finder;
+  int calls = 0;
+  for (const double bad : {std::nan(""), inf, -inf, 1e12, -1e12}) {
+    const cv::Point2d hub(bad, 135.0);
+    BladeAxis axis;
+    EXPECT_FALSE(fit_blade_axis(grey, hub, 60.0, 20.0, BladeAxisParams{}, axis)) << bad;
+    EXPECT_FALSE(fit_blade_axis(grey, {240, 135}, 60.0, bad, BladeAxisParams{}, axis)) << bad;
+    EXPECT_FALSE(hub_body(grey, cv::Point2f(hub), blades, 180.0, 20.0, HubBodyParams{}).judged)
+        << bad;
+    Spinner spinner;
+    EXPECT_FALSE(spinner_finder.find(grey, cv::Rect(0, 0, 480, 270), cv::Point2f(hub), 20.0,
+                                     SpinnerParams{}, spinner))
+        << bad;
+    EXPECT_FALSE(spinner_finder.find(grey, cv::Rect(0, 0, 480, 270), {240.f, 135.f}, bad,
+                                     SpinnerParams{}, spinner))
+        << bad;
+    EdgeLine line;
+    const Segment guess{cv::Point2f(hub), cv::Point2f(hub) + cv::Point2f(1.f, 100.f)};
+    EXPECT_FALSE(fit_edge_near(grey, guess, 5.0, 150.0, 260.0, TowerEdgeParams{}, line)) << bad;
+    // Rows out of the image are clamped to it: the edge drawn there, or nothing.
+    if (fit_edge_near(grey, Segment{{200.f, 150.f}, {201.f, 269.f}}, 5.0, bad, 260.0,
+                      TowerEdgeParams{}, line)) {
+      EXPECT_NEAR(line.x_at(200.0), 200.5, 3.0) << bad;  // either side of the 3 px line
+    }
+    calls += 7;
+  }
+  // And the same calls with sane arguments find what is drawn.
+  BladeAxis axis;
+  EXPECT_TRUE(fit_blade_axis(grey, {240, 135}, 59.0, 12.0, BladeAxisParams{}, axis));
+  Spinner spinner;
+  EXPECT_TRUE(spinner_finder.find(grey, cv::Rect(0, 0, 480, 270), {242.f, 134.f}, 20.0,
+                                  SpinnerParams{}, spinner));
+  EdgeLine line;
+  EXPECT_TRUE(fit_edge_near(grey, Segment{{200.f, 150.f}, {201.f, 269.f}}, 5.0, 150.0, 260.0,
+                            TowerEdgeParams{}, line));
+  EXPECT_EQ(calls, 35);
 }
