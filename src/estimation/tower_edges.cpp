@@ -327,6 +327,9 @@ double inside_level(const cv::Mat& img, const Segment& hough, int inward, double
 
 bool fit_edge_near(const cv::Mat& smoothed, const Segment& guess, double search_px, double y_from,
                    double y_to, const TowerEdgeParams& params, EdgeLine& line) {
+  // A guess off any image (NaN, infinite, absurd) would be cast to int column bounds.
+  auto sane = [](cv::Point2f q) { return std::abs(q.x) < 1e6f && std::abs(q.y) < 1e6f; };
+  if (!sane(guess.a) || !sane(guess.b) || !(search_px >= 0.0 && search_px < 1e6)) return false;
   TowerEdgeParams p = params;
   p.search_px = search_px;
   return fit_edge(smoothed, guess, 0, 0, NAN, std::max(0.0, y_from),
