@@ -307,7 +307,6 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
       r.blades.size() < 3 && !std::isfinite(r.spinner.radius_px)) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
-    r.spinner = {};
     return false;
   }
   return true;

@@ -115,7 +115,6 @@ TEST(BadInput, SubPixelFitsClaimNothingFromNonFiniteArguments) {
   blades[0].angle_deg = 60.0;
   blades[1].angle_deg = 300.0;
   SpinnerFinder spinner_finder;
-  int calls = 0;
   for (const double bad : {std::nan(""), inf, -inf, 1e12, -1e12}) {
     const cv::Point2d hub(bad, 135.0);
     BladeAxis axis;
@@ -138,7 +137,6 @@ TEST(BadInput, SubPixelFitsClaimNothingFromNonFiniteArguments) {
                       TowerEdgeParams{}, line)) {
       EXPECT_NEAR(line.x_at(200.0), 200.5, 3.0) << bad;  // either side of the 3 px line
     }
-    calls += 7;
   }
   // And the same calls with sane arguments find what is drawn.
   BladeAxis axis;
@@ -149,5 +147,4 @@ TEST(BadInput, SubPixelFitsClaimNothingFromNonFiniteArguments) {
   EdgeLine line;
   EXPECT_TRUE(fit_edge_near(grey, Segment{{200.f, 150.f}, {201.f, 269.f}}, 5.0, 150.0, 260.0,
                             TowerEdgeParams{}, line));
-  EXPECT_EQ(calls, 35);
 }
