@@ -188,8 +188,9 @@ TEST(HardCases, ADownBladeCrossingATowerEdge) {
 
 TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
   // Closed-loop flight 6 at 54 m, 36 and 32 degrees off the axis: the blade pointing down
-  // stands in front of the tower, whose one visible limb is as grey as the ground. No tower
-  // is found; the rotor is, about the hub the track predicts, at the scale its range gives.
+  // stands in front of the tower, whose one visible limb is as grey as the ground. At most a
+  // short piece of that limb is found (TowerParams::hidden_min_span_frac); the rotor is found
+  // about the hub the track predicts, at the scale its range gives.
   struct View {
     double x, y, z, heading;
   };
@@ -210,7 +211,15 @@ TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
     hint.tower_width_px = static_cast<float>(1.05 * r.truth.tower_width_at_top_px);
     const Detection& d = detector.detect(r.grey, 0.0, hint);
     ASSERT_TRUE(d.found) << to_string(d.failure);
-    EXPECT_EQ(d.tower(), nullptr);
+    if (const Tower* t = d.tower()) {
+      // Only the real tower's limb: one edge, within 2 px of either of its sides.
+      EXPECT_FALSE(t->two_edges);
+      const double x = x_at_y(t->left, static_cast<float>(r.truth.tower_top_px.y() + 10.0));
+      const double half = 0.5 * r.truth.tower_width_at_top_px;
+      EXPECT_LT(std::min(std::abs(x - (r.truth.tower_top_px.x() - half)),
+                         std::abs(x - (r.truth.tower_top_px.x() + half))),
+                2.0);
+    }
     EXPECT_LT(hub_error(d, r.truth), 3.0);
 
     // Predicted where no rotor is (a track gone wrong), nothing is found there.
@@ -220,6 +229,45 @@ TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
     EXPECT_FALSE(elsewhere.found && hub_error(elsewhere, r.truth) > 5.0)
         << "a hub at " << elsewhere.hub.x << ", " << elsewhere.hub.y;
   }
+}
+
+TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) {
+  // Closed-loop flight 7 at 42 m, 56 degrees off the axis: the blade pointing down crosses
+  // the tower a little below the nacelle, and no edge of it spans a fifth of the frame. The
+  // UAV turned in SEARCH for all its 240 s until the shorter piece was taken where no longer
+  // edge is (TowerParams::hidden_min_span_frac). The rotor is then found on about a third of
+  // the frames (their noise decides), enough to start the track.
+  DetectorParams long_edges_only;
+  long_edges_only.tower.hidden_min_span_frac = long_edges_only.tower.min_span_frac;
+  int found = 0, found_off = 0, on_limb = 0, found_on_long_edges = 0;
+  for (const double heading : {267.56, 268.76}) {
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      const test::Rendered r =
+          render(loop_frame(7, Eigen::Vector3d(40.84, -10.26, 84.936), heading, 0.0, 0.0, seed));
+      Detector detector;
+      const Detection& d = detector.detect(r.grey, 0.0);
+      if (d.found) {
+        ++found;
+        found_off += hub_error(d, r.truth) > 3.0;
+        // Its tower the real one's limb, within 2 px of either side.
+        if (const Tower* t = d.tower()) {
+          const double x = x_at_y(t->left, static_cast<float>(r.truth.tower_top_px.y() + 10.0));
+          const double half = 0.5 * r.truth.tower_width_at_top_px;
+          on_limb += std::min(std::abs(x - (r.truth.tower_top_px.x() - half)),
+                              std::abs(x - (r.truth.tower_top_px.x() + half))) < 2.0;
+        }
+      }
+      Detector strict(long_edges_only);
+      found_on_long_edges += strict.detect(r.grey, 0.0).found;
+    }
+  }
+  std::printf(
+      "found on %d of 24 frames (%d off by over 3 px, %d on the tower's limb); on long "
+      "edges only %d\n",
+      found, found_off, on_limb, found_on_long_edges);
+  EXPECT_GE(on_limb, 4);
+  EXPECT_EQ(found_off, 0);
+  EXPECT_LE(found_on_long_edges, 1);  // a blade's edge, long enough, taken for the tower's
 }
 
 TEST(HardCases, ALimbAndABladeEdgeMuchWiderThanTheTrackedRangeSaysAreNotTheTower) {

@@ -14,9 +14,10 @@ namespace turbinenav {
 struct TowerParams {
   double angle_tolerance_deg = 4.0;  // from the roll-corrected vertical
   double bottom_margin_frac =
-      0.45;                      // an edge reaches this far (fraction of height) up from the bottom
-  double min_span_frac = 0.2;    // and spans at least this fraction of the height
-  double max_gap_frac = 0.2;     // largest gap between the collinear pieces of one edge
+      0.45;                    // an edge reaches this far (fraction of height) up from the bottom
+  double min_span_frac = 0.2;  // and spans at least this fraction of the height
+  double hidden_min_span_frac = 0.12;  // ... or this, where no edge spans the first
+  double max_gap_frac = 0.2;           // largest gap between the collinear pieces of one edge
   double max_width_frac = 0.35;  // widest tower, fraction of the image width, at the bottom row
   double edge_merge_frac =
       0.015;  // segments this close (fraction of width) at the bottom = one edge
