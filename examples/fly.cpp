@@ -82,17 +82,18 @@ int main(int argc, char** argv) {
       f,
       "time_s,x,y,z,heading_deg,task,detected,fresh,distance_m,true_distance_m,yaw_deg,"
       "true_yaw_deg,"
-      "forward,right,down,yaw_rate,distance_measured_m,yaw_measured_deg,range_reason,yaw_source\n");
+      "forward,right,down,yaw_rate,distance_measured_m,yaw_measured_deg,range_reason,yaw_source,"
+      "detect_failure\n");
   for (const LoopSample& s : log) {
     std::fprintf(
         f,
         "%.2f,%.3f,%.3f,%.3f,%.2f,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-        "%s,%s\n",
+        "%s,%s,%s\n",
         s.time_s, s.position.x(), s.position.y(), s.position.z(), s.heading_deg, to_string(s.task),
         s.detected, s.fresh, s.distance_m, s.true_distance_m, s.yaw_deg, s.true_yaw_deg,
         s.command.forward, s.command.right, s.command.down, s.command.yaw_rate,
         s.distance_measured_m, s.yaw_measured_deg, s.range_reason ? s.range_reason : "",
-        s.yaw_source ? s.yaw_source : "");
+        s.yaw_source ? s.yaw_source : "", s.detect_failure ? s.detect_failure : "");
   }
   std::fclose(f);
   if (trace) {

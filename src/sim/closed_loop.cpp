@@ -70,7 +70,8 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
       log->push_back({t, vehicle.position(), vehicle.heading_deg(), f.task, f.detected, f.fresh,
                       f.distance_m, truth.distance_tower_m, f.yaw_deg, truth.yaw_deg, cmd,
                       f.distance_measured_m, f.yaw_measured_deg, navigator.estimate().range.reason,
-                      navigator.estimate().yaw.source_name()});
+                      navigator.estimate().yaw.source_name(),
+                      to_string(navigator.detection().failure)});
     result.time_s = t;
     result.final_task = f.task;
     result.final_distance_m = truth.distance_tower_m;

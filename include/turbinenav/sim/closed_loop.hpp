@@ -47,6 +47,7 @@ struct LoopSample {
   double distance_measured_m, yaw_measured_deg;
   const char* range_reason;
   const char* yaw_source;
+  const char* detect_failure;  // why recognition found no hub ("none" when it found one)
 };
 
 struct LoopResult {
