@@ -125,8 +125,8 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
   }
   if (!tracker_.measured()) return;
   const RangeEstimate tower = estimate_.range;
-  estimate_.range =
-      chord_scale_.update(time_s, tower, d.axes, d.scale_px, work_camera.fx, params_.turbine);
+  estimate_.range = chord_scale_.update(time_s, tower, d.axes, d.scale_px, work_camera.fx,
+                                        params_.turbine, yaw_.value());
   // A tower's range the chords refuse comes from a wrong pair of edges (a blade's edge taken
   // for the tower's), whose axis puts the gap as far wrong: the yaw is read without it, as
   // where the estimator itself refuses a pair.

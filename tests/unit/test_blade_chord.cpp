@@ -121,6 +121,51 @@ TEST(BladeChord, ATowerRangeFarFromTheChordsIsNotTakenNorLearned) {
   EXPECT_NEAR(scale.chord_m(40.0), 3.1, 0.03);
 }
 
+TEST(BladeChord, AChordLearnedFromOneViewIsNotReadFromAnother) {
+  // Closed-loop flight 6: chords learned 47 deg off the axis read the range 30 % short on it,
+  // and the UAV arrived 44 m out believing it was at 31 m.
+  const TurbineModel turbine;
+  const double f = 415.0;
+  auto seen = [&](double d, double foreshortening) {
+    const double depth = d - turbine.hub_offset;
+    return blades(foreshortening * f * 3.1 / depth, NAN, foreshortening * f * 3.0 / depth);
+  };
+  BladeChordScale scale;
+  double t = 0.0;
+  for (double d = 55.0; d > 50.0; d -= 0.25, t += 0.1)
+    scale.learn(t, seen(d, 0.7), f, tower_range(d, 0.3), turbine, 47.0);
+  // From about the same view (of either sign), the range; not from nearer the axis.
+  for (const double yaw : {47.0, 45.5, -48.0}) {
+    const RangeEstimate r = scale.range(seen(45.0, 0.7), f, turbine, yaw);
+    ASSERT_TRUE(r.ok()) << yaw << ": " << r.reason;
+    EXPECT_NEAR(r.distance_m, 45.0, 0.5);
+  }
+  for (const double yaw : {40.0, 30.0, 5.0, -20.0})
+    EXPECT_STREQ(scale.range(seen(45.0, 1.0), f, turbine, yaw).reason, "chord-view-changed") << yaw;
+  // An unknown view shows no change.
+  EXPECT_TRUE(scale.range(seen(45.0, 0.7), f, turbine, NAN).ok());
+  // Learned again from the new view, the chords start over from it and are read there.
+  for (double d = 44.0; d > 40.0; d -= 0.2, t += 0.1)
+    scale.learn(t, seen(d, 1.0), f, tower_range(d, 0.3), turbine, 5.0);
+  EXPECT_NEAR(scale.chord_m(40.0), 3.1, 0.03);
+  const RangeEstimate r = scale.range(seen(35.0, 1.0), f, turbine, 3.0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(r.distance_m, 35.0, 0.4);
+  EXPECT_STREQ(scale.range(seen(35.0, 0.7), f, turbine, 47.0).reason, "chord-view-changed");
+  // From another view (25 deg, 9 % drift) the chords are still a check on the tower's range:
+  // one half theirs is a wrong pair of edges, one within their drift is taken.
+  auto width = [&](double d) { return f * turbine.tower_top_diameter / d; };
+  EXPECT_STREQ(scale.range(seen(35.0, 0.9), f, turbine, 25.0).reason, "chord-view-changed");
+  EXPECT_STREQ(
+      scale.update(t, tower_range(17.0, 0.3), seen(35.0, 0.9), width(17.0), f, turbine, 25.0)
+          .reason,
+      "tower-chords-disagree");
+  EXPECT_STREQ(
+      scale.update(t, tower_range(36.0, 0.3), seen(35.0, 0.9), width(36.0), f, turbine, 25.0)
+          .reason,
+      "ok");
+}
+
 TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {
   // Closed-loop flight 8 approaching from 61 m to 40 m: the blade pointing down hides more
   // and more of the tower's right edge, and at the end all of it that is in view.

@@ -5,7 +5,16 @@
 // parked rotor from near its axis. While the tower's two edges measure the range, each
 // blade's c is learned from them; where the tower shows one edge only (a blade pointing down
 // hides the other, a shaded limb against like ground), the chords give the range.
+//
+// Off the axis c does not stay put: a blade's chord turns away from the camera, and stations
+// placed in pixels fall farther out along a foreshortened blade, where it is narrower (on
+// rendered flights c read 25 % short 45 deg off the axis, in step with cos psi for a blade
+// pointing up, with its square root for one pointing sideways). A chord learned at psi0 and
+// read at psi is off by up to |1 - cos psi / cos psi0|: that much is added to its sigma, and
+// past max_view_drift it is no range at all, only a check on the tower's.
 #pragma once
+
+#include <cmath>
 
 #include <array>
 #include <vector>
@@ -28,6 +37,7 @@ struct BladeChordScaleParams {
   // farther from theirs (by its sigma and theirs) is not taken.
   double agree_sigmas = 3.0;
   double max_scale_mismatch = 0.2;  // the detection's tower width from the range given
+  double max_view_drift = 0.06;     // |1 - cos psi / cos psi0| a chord is read as a range within
 };
 
 class BladeChordScale {
@@ -42,17 +52,19 @@ class BladeChordScale {
   // wrong pair of edges: a shading line and a limb, a blade's edge). `tower_width_px`: the
   // width the detection placed the axes' stations by, which must fit the chords' range; where
   // it does not and the tower's range is far from the chords', neither is taken (reason
-  // "tower-chords-disagree").
+  // "tower-chords-disagree"). `view_yaw_deg`: the relative yaw the rotor is seen from, as
+  // the UAV knows it (NaN when it does not).
   RangeEstimate update(double time_s, const RangeEstimate& tower,
                        const std::vector<BladeAxis>& axes, double tower_width_px, double focal_px,
-                       const TurbineModel& turbine);
+                       const TurbineModel& turbine, double view_yaw_deg = NAN);
   // Learns each solid axis's chord from a range the tower measured in the same frame.
   void learn(double time_s, const std::vector<BladeAxis>& axes, double focal_px,
-             const RangeEstimate& range, const TurbineModel& turbine);
+             const RangeEstimate& range, const TurbineModel& turbine, double view_yaw_deg = NAN);
   // The range the solid axes' chords give (reason "blade-chord"), or none: "chord-unlearned"
-  // with fewer than min_blades learned among them, "chords-disagree".
+  // with fewer than min_blades learned among them, "chord-view-changed" where more were but
+  // from another view, "chords-disagree".
   RangeEstimate range(const std::vector<BladeAxis>& axes, double focal_px,
-                      const TurbineModel& turbine) const;
+                      const TurbineModel& turbine, double view_yaw_deg = NAN) const;
   // The chord learned for the blade pointing `angle_deg` (from up, clockwise); NaN if none.
   double chord_m(double angle_deg) const;
 
@@ -61,9 +73,15 @@ class BladeChordScale {
     double angle_deg = NAN;
     ScalarFilter chord{ScalarFilterParams{}};
     int learned = 0;
+    double view_yaw_deg = NAN;  // |relative yaw| when last learned, NaN if not known
   };
   int find(double angle_deg) const;  // index of the blade learned there, -1 if none
   bool readable(const Blade& b) const;
+  // |1 - cos psi / cos psi0| from the view `b` was learned from; 0 when either is unknown.
+  static double view_drift(const Blade& b, double view_yaw_deg);
+  // range(), or with `any_view` also from views past max_view_drift (the check on the tower's).
+  RangeEstimate read(const std::vector<BladeAxis>& axes, double focal_px,
+                     const TurbineModel& turbine, double view_yaw_deg, bool any_view) const;
 
   BladeChordScaleParams params_;
   std::array<Blade, 3> blades_;
