@@ -44,7 +44,11 @@ Command Guidance::step(const GuidanceInput& in) {
                              p.desired_distance_m - p.distance_tolerance_m;
   // Only while surely far out: near the inspection point a range lost for a moment comes back
   // as the UAV holds, and a descent there loses the rotor's top out of the frame.
-  if (in.fresh && !std::isfinite(in.distance_m) && held_beyond > 0.0) aim_low_ = true;
+  const double centre_aim_m = p.centre_aim_within * p.desired_distance_m;
+  if (in.fresh && !std::isfinite(in.distance_m) &&
+      in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m > centre_aim_m)
+    aim_low_ = true;
+  if (in.fresh && in.distance_m < centre_aim_m) aim_low_ = false;
   // Bearing and elevation of the hub from the aim point, in degrees.
   const double bearing = rad2deg(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
   const double below = rad2deg(std::atan((in.hub_y - aim_y() * in.height) / in.focal_px));

@@ -143,6 +143,20 @@ TEST(Guidance, ARangeOnlyHeldFarOutAimsTheHubHigherSoTheUavDescends) {
   EXPECT_EQ(g.task(), Task::kSearch);
   g.step(below);
   EXPECT_EQ(g.task(), Task::kT3);
+  // Measured near the inspection point (within 1.25 x 30 m), the aim comes back to the centre,
+  // where the rotor's top stays in the frame; a range held there does not send it up again, one
+  // held surely beyond does.
+  g.step(at_low_aim(seen(0.0, 0.0, 40.0, 0.0)));
+  EXPECT_DOUBLE_EQ(g.aim_y(), GuidanceParams{}.low_aim_y);
+  g.step(at_low_aim(seen(0.0, 0.0, 36.0, 0.0)));
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+  in.held_distance_m = 38.0;
+  in.held_distance_sigma_m = 1.0;
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+  in.held_distance_m = 45.0;
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), GuidanceParams{}.low_aim_y);
   // A new stream starts at the centre again.
   g.reset();
   EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);

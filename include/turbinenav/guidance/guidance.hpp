@@ -30,11 +30,15 @@ struct GuidanceParams {
   double box_deg = 4.0;  // half-size of the target box around the aim point, in view angle
   double aim_x = 0.5, aim_y = 0.5;  // aim point, fractions of the frame
   // Where the hub is aimed instead once its tower's range is no longer measured, only held,
-  // and the UAV is surely (held_sigmas) farther than the desired distance: higher in the frame, so
-  // that T1 descends and the tower below the nacelle stands against the sky rather than against
-  // ground of its own grey. Kept until reset: a track lost for a moment is most often the same
-  // turbine found again.
+  // and the UAV is surely (held_sigmas) farther than centre_aim_within says: higher in the
+  // frame, so that T1 descends and the tower below the nacelle stands against the sky rather
+  // than against ground of its own grey. Kept until reset or the UAV nears the inspection
+  // point: a track lost for a moment is most often the same turbine found again.
   double low_aim_y = 0.25;
+  // Near the inspection point the rotor's top is what leaves the frame, and its upper blades
+  // with it: within this factor of the desired distance the hub is aimed at aim_y again once a
+  // range is measured, and the aim goes up only on a range held surely beyond it.
+  double centre_aim_within = 1.25;
   double hysteresis = 0.3;     // a task's condition must improve by this fraction before it is left
   double yaw_rate_gain = 1.5;  // deg/s per degree of bearing error
   double climb_gain = 0.4;     // m/s per degree of elevation error
