@@ -135,6 +135,23 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
                               params_.turbine, params_.estimator);
 }
 
+void Navigator::check_tower_range_on_spinner(const Detection& d, double roll_deg, double pitch_deg,
+                                             const Intrinsics& work_camera) {
+  if (!estimate_.range.ok() || !tracker_.measured()) return;
+  const RangeEstimate spinner = range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
+                                                   params_.turbine, params_.spinner_range);
+  if (!spinner.ok() || std::abs(estimate_.range.distance_m - spinner.distance_m) <=
+                           params_.spinner_range.tower_agree_sigmas *
+                               std::hypot(estimate_.range.sigma_m, spinner.sigma_m))
+    return;
+  // Flight 43 at 32 m: a blade's edge and the tower's limb read 23 m for 2 s, the distance
+  // filter restarted on them, and the chords learned from them. The pair's axis puts the gap
+  // as far wrong: the yaw is read without it.
+  estimate_.range = spinner;
+  estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
+                            params_.turbine, params_.estimator);
+}
+
 void Navigator::range_from_spinner_outline(const Detection& d, double roll_deg, double pitch_deg,
                                            const Intrinsics& work_camera) {
   // The spinner's outline reads the range to a percent or two where the chords drift by several
@@ -242,6 +259,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
+  check_tower_range_on_spinner(d, roll_deg, pitch_deg, work_camera);
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
   range_from_spinner_outline(d, roll_deg, pitch_deg, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,

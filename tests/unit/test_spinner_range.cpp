@@ -129,3 +129,22 @@ TEST(SpinnerRange, OneTowerEdgeOnTheSpinnersRangeGivesTheFirstYawByTheRotorsShap
   p.turbine.spinner_diameter = 0.0;
   EXPECT_FALSE(std::isfinite(hover(flight, position, 187.97, 3, p).last.yaw_deg));
 }
+
+TEST(SpinnerRange, ATowerRangeFarFromTheOutlinesIsAWrongPairsAndNotTaken) {
+  // Closed-loop flight 43 at 32 m, 11 deg off the axis: a blade's edge and the tower's limb
+  // read 23 m, sigma 0.07 m, on most frames, and the distance filter restarted on them (the
+  // UAV arrived 41 m out). The spinner's outline reads 31.5 m on most of the same frames.
+  const LoopFlight flight = random_loop_flights(44)[43];
+  const Eigen::Vector3d position(10.480, 30.109, 80.167);
+  NavigatorParams p;
+  p.turbine = flight.scene.turbine.data_sheet();
+  const Hover checked = hover(flight, position, 198.68, 5, p);
+  const double truth_m = checked.truth.distance_tower_m;
+  p.spinner_range.tower_agree_sigmas = 1e9;
+  const Hover unchecked = hover(flight, position, 198.68, 5, p);
+  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not\n", truth_m,
+              checked.last.distance_m, unchecked.last.distance_m);
+  ASSERT_TRUE(checked.last.fresh);
+  EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
+  EXPECT_LT(unchecked.last.distance_m / truth_m, 0.85);
+}

@@ -23,6 +23,9 @@ struct SpinnerRangeParams {
   // A pair of tower edges whose width at the hub's row is this far (a fraction) from the
   // tower's width at the spinner's range is not the tower's.
   double max_width_mismatch = 0.12;
+  // A pair's range farther than this many sigmas (its and the outline's) from the outline's is
+  // a wrong pair: a blade's edge and a limb, or a shading line.
+  double tower_agree_sigmas = 3.0;
 };
 
 // `yaw_deg`: the relative yaw, NaN when unknown. Reason "spinner" when measured, else
