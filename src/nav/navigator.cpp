@@ -152,8 +152,8 @@ void Navigator::check_tower_range_on_spinner(const Detection& d, double roll_deg
                             params_.turbine, params_.estimator);
 }
 
-void Navigator::range_from_spinner_outline(const Detection& d, double roll_deg, double pitch_deg,
-                                           const Intrinsics& work_camera) {
+void Navigator::range_from_spinner_outline(double time_s, const Detection& d, double roll_deg,
+                                           double pitch_deg, const Intrinsics& work_camera) {
   // The spinner's outline reads the range to a percent or two where the chords drift by several
   // with the view: it stands in for them too.
   const bool from_chords =
@@ -163,6 +163,9 @@ void Navigator::range_from_spinner_outline(const Detection& d, double roll_deg, 
                                                    params_.turbine, params_.spinner_range);
   if (!spinner.ok()) return;
   estimate_.range = spinner;
+  // The chords learn from it as from the tower: near the inspection point the tower may show
+  // one edge for long, and chords learned farther out read a few percent off.
+  chord_scale_.learn(time_s, d.axes, work_camera.fx, spinner, params_.turbine, yaw_.value());
   // A pair of edges refused for the range (leaning, one a blade's) may still be the tower's:
   // when its width is the one the spinner's range gives the tower, its axis reads the yaw.
   const TowerEdges& edges = estimate_.tower_edges;
@@ -261,7 +264,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   const bool fresh = tracker_.measured();
   check_tower_range_on_spinner(d, roll_deg, pitch_deg, work_camera);
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
-  range_from_spinner_outline(d, roll_deg, pitch_deg, work_camera);
+  range_from_spinner_outline(time_s, d, roll_deg, pitch_deg, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold(held_range_, distance_, time_s, distance_rate * dt);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "rendered.hpp"
 #include "turbinenav/estimation/spinner_range.hpp"
@@ -66,6 +68,9 @@ struct Hover {
   NavFrame last;
   YawEstimate last_fresh_yaw;  // the yaw read on the last frame the track took
   GroundTruth truth;
+  // Each solid blade axis of the last detection: its chord in metres at the rotor's true depth,
+  // and the one the navigator learned for it (NaN if none).
+  std::vector<std::pair<double, double>> chords_m;
 };
 
 // A closed-loop flight's pose held for 4 s of 10 Hz frames, rendered level, through a navigator.
@@ -85,6 +90,11 @@ Hover hover(const LoopFlight& flight, const Eigen::Vector3d& position, double he
     if (navigator.last().fresh) h.last_fresh_yaw = navigator.estimate().yaw;
   }
   h.last = navigator.last();
+  const double depth = h.truth.distance_tower_m - params.turbine.hub_offset;
+  for (const BladeAxis& a : navigator.detection().axes)
+    if (a.solid)
+      h.chords_m.emplace_back(a.chord_px * depth / flight.scene.intrinsics.fx,
+                              navigator.chord_scale().chord_m(axis_angle_deg(a)));
   return h;
 }
 
@@ -104,10 +114,16 @@ TEST(SpinnerRange, ANavigatorHasARangeWhereTheBladePointingDownHidesTheTower) {
               with_spinner.last.distance_sigma_m);
   ASSERT_TRUE(with_spinner.last.fresh);
   EXPECT_NEAR(with_spinner.last.distance_m / truth_m, 1.0, 0.03);
+  // The chords learn from the outline's range as from a tower's.
+  ASSERT_GE(with_spinner.chords_m.size(), 2u);
+  for (const auto& [seen_m, learned_m] : with_spinner.chords_m)
+    EXPECT_NEAR(learned_m / seen_m, 1.0, 0.05);
   p.turbine.spinner_diameter = 0.0;
   const Hover without = hover(flight, position, 145.11, 11, p);
   ASSERT_TRUE(without.last.fresh);
   EXPECT_FALSE(std::isfinite(without.last.distance_m));
+  for (const auto& chord : without.chords_m)
+    EXPECT_FALSE(std::isfinite(chord.second));
 }
 
 TEST(SpinnerRange, OneTowerEdgeOnTheSpinnersRangeGivesTheFirstYawByTheRotorsShape) {

@@ -143,6 +143,7 @@ class Navigator {
   // This frame's estimates; its yaw may be read from one tower edge on the held range.
   const FrameEstimate& estimate() const { return estimate_; }
   const HubTracker& tracker() const { return tracker_; }
+  const BladeChordScale& chord_scale() const { return chord_scale_; }
 
  private:
   // Carries `filter`'s value on in `held` while the track holds (HeldEstimate).
@@ -157,8 +158,8 @@ class Navigator {
                                     const Intrinsics& work_camera);
   void range_from_blade_chord(double time_s, const Detection& d, double roll_deg, double pitch_deg,
                               const Intrinsics& work_camera);
-  void range_from_spinner_outline(const Detection& d, double roll_deg, double pitch_deg,
-                                  const Intrinsics& work_camera);
+  void range_from_spinner_outline(double time_s, const Detection& d, double roll_deg,
+                                  double pitch_deg, const Intrinsics& work_camera);
 
   NavigatorParams params_;
   Detector detector_;
