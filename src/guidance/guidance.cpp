@@ -88,6 +88,7 @@ Command Guidance::step(const GuidanceInput& in) {
   const bool unconfirmed = in.distance_measurements < p.min_arrival_measurements ||
                            in.yaw_measurements < p.min_arrival_measurements;
 
+  if (std::isfinite(in.yaw_deg)) peek_since_s_ = NAN;
   if (outside) {
     task_ = Task::kT1;
     cmd.yaw_rate = clamp_abs(p.yaw_rate_gain * bearing, p.max_yaw_rate);
@@ -96,12 +97,16 @@ Command Guidance::step(const GuidanceInput& in) {
     task_ = Task::kT2;
     if (std::isfinite(in.yaw_deg)) {
       cmd.right = clamp_abs(p.lateral_gain * in.yaw_deg, p.max_lateral);
-    } else {
+    } else if (std::isfinite(in.held_yaw_deg)) {
       const double off_by =
           std::abs(in.held_yaw_deg) - p.held_sigmas * in.held_yaw_sigma_deg - yaw_tol;
       if (off_by > 0.0)
         cmd.right =
             std::copysign(std::min(p.lateral_gain * off_by, p.max_lateral), in.held_yaw_deg);
+    } else if (std::isfinite(in.distance_m) && in.fresh && std::isfinite(in.time_s)) {
+      if (!std::isfinite(peek_since_s_)) peek_since_s_ = in.time_s;
+      if (in.time_s - peek_since_s_ < p.peek_max_s)
+        cmd.right = std::clamp(p.peek_speed, 0.0, p.max_lateral);
     }
   } else if (off_distance || latest_disagree || unconfirmed) {
     task_ = Task::kT3;

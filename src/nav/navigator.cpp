@@ -331,6 +331,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;
+  in.time_s = time_s;
   f.command = guidance_.step(in);
   f.task = guidance_.task();
   f.aim_y = guidance_.aim_y();

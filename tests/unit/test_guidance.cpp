@@ -213,10 +213,52 @@ TEST(Guidance, T2MovesSidewaysTowardTheAxis) {
   EXPECT_GT(c.right, 0.0);  // positive yaw: the axis is to the right
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_LT(g.step(seen(0.0, 0.0, 50.0, -20.0)).right, 0.0);
-  // Unknown yaw: no alignment can be shown, so T2 holds still.
+  // Unknown yaw: no alignment can be shown, so T2 holds still (no timestamp, no peek).
   const Command unknown = g.step(seen(0.0, 0.0, 50.0, NAN));
   EXPECT_EQ(g.task(), Task::kT2);
   EXPECT_FALSE(unknown.translates());
+}
+
+TEST(Guidance, AYawNeverMeasuredOnAMeasuredRangeIsSoughtByAShortPeekSideways) {
+  const GuidanceParams p;
+  Guidance g;
+  auto at = [](double time_s, double distance, double yaw) {
+    GuidanceInput in = seen(0.0, 0.0, distance, yaw);
+    in.time_s = time_s;
+    return in;
+  };
+  // Sideways only, slowly, for peek_max_s ...
+  Command c = g.step(at(10.0, 44.0, NAN));
+  EXPECT_EQ(g.task(), Task::kT2);
+  EXPECT_DOUBLE_EQ(c.right, p.peek_speed);
+  EXPECT_EQ(c.forward, 0.0);
+  EXPECT_EQ(c.down, 0.0);
+  EXPECT_DOUBLE_EQ(g.step(at(10.0 + p.peek_max_s - 0.1, 44.0, NAN)).right, p.peek_speed);
+  // ... then it holds: a tower that stays hidden is no reason to wander.
+  EXPECT_FALSE(g.step(at(10.0 + p.peek_max_s + 0.1, 44.0, NAN)).translates());
+  EXPECT_FALSE(g.step(at(40.0, 44.0, NAN)).translates());
+  // A yaw measured gives the next loss of it a peek again.
+  EXPECT_GT(g.step(at(41.0, 44.0, 12.0)).right, 0.0);
+  EXPECT_DOUBLE_EQ(g.step(at(42.0, 44.0, NAN)).right, p.peek_speed);
+  // No peek on a range only held, on stale vision, or on a yaw held from before.
+  Guidance h;
+  GuidanceInput held_only = at(1.0, NAN, NAN);
+  held_only.held_distance_m = 34.0;  // near: the aim stays at the centre
+  held_only.held_distance_sigma_m = 1.0;
+  EXPECT_FALSE(h.step(held_only).translates());
+  EXPECT_EQ(h.task(), Task::kT2);
+  GuidanceInput stale = at(1.1, 44.0, NAN);
+  stale.fresh = false;
+  EXPECT_FALSE(h.step(stale).translates());
+  GuidanceInput yaw_held = at(1.2, 44.0, NAN);
+  yaw_held.held_yaw_deg = 1.0;
+  yaw_held.held_yaw_sigma_deg = 1.0;
+  EXPECT_FALSE(h.step(yaw_held).translates());
+  // Nor with peek_speed 0.
+  GuidanceParams no_peek;
+  no_peek.peek_speed = 0.0;
+  Guidance still(no_peek);
+  EXPECT_FALSE(still.step(at(1.0, 44.0, NAN)).translates());
 }
 
 TEST(Guidance, T3ApproachesToTheDesiredDistanceThenArrives) {

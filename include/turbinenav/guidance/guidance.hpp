@@ -46,6 +46,15 @@ struct GuidanceParams {
   double forward_gain = 0.25;  // m/s per metre of distance error
   double held_sigmas = 2.0;    // approach and alignment on a held value stop this many sigmas short
   int min_arrival_measurements = 3;  // arrival needs range and yaw filters resting on this many
+  // In T2 with the yaw unknown (none measured, none held) and the range measured, the UAV
+  // moves sideways this fast (m/s) to the right: from near the axis the blade pointing down
+  // stands in front of the tower and hides the gap the yaw is read from, and a few degrees
+  // round the rotor show it again (flight 47 held 44 m out, 3 deg off, for 210 s). Across the
+  // line of sight the range hardly changes; 0 holds instead. For peek_max_s at most until a yaw
+  // is measured: a tower that stays hidden is no reason to wander (flight 13 went 25 deg round
+  // and arrived on a wrong one-edge yaw there).
+  double peek_speed = 0.5;
+  double peek_max_s = 12.0;
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
@@ -74,6 +83,7 @@ struct GuidanceInput {
   int distance_measurements = 0, yaw_measurements = 0;
   int width = 0, height = 0;  // frame size
   double focal_px = 0.0;
+  double time_s = NAN;  // the frame's timestamp; without it no peek (peek_speed)
 };
 
 class Guidance {
@@ -87,13 +97,14 @@ class Guidance {
   Task task() const { return task_; }
   // The aim point's height now, a fraction of the frame (aim_y or low_aim_y).
   double aim_y() const { return aim_low_ ? params_.low_aim_y : params_.aim_y; }
-  void reset() { task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false; }
+  void reset() { task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false, peek_since_s_ = NAN; }
 
  private:
   GuidanceParams params_;
   Task task_ = Task::kSearch;
-  double last_side_ = 1.0;  // +1: the hub was last seen right of the aim point
-  bool aim_low_ = false;    // a range had to be held far out since the last reset
+  double last_side_ = 1.0;     // +1: the hub was last seen right of the aim point
+  bool aim_low_ = false;       // a range had to be held far out since the last reset
+  double peek_since_s_ = NAN;  // when the peek began; NaN when none since a yaw was measured
 };
 
 }  // namespace turbinenav
