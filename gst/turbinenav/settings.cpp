@@ -124,6 +124,16 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      "Aim point for the hub once its tower's range is only held, far out (fraction of the "
      "height): the UAV descends to see the tower against the sky; equal to aim-y it stays level",
      0.0, 1.0, FIELD(double, nav.guidance.low_aim_y)},
+    {"centre-aim-within",
+     "The hub is aimed at aim-y again once a range within this factor of the desired distance "
+     "is measured",
+     1.0, 10.0, FIELD(double, nav.guidance.centre_aim_within)},
+    {"peek-speed",
+     "T2 with the yaw never measured on a measured range: sideways speed to see the tower past "
+     "the blade in front of it (m/s); 0 holds",
+     0.0, 5.0, FIELD(double, nav.guidance.peek_speed)},
+    {"peek-time", "Longest such peek until a yaw is measured (s)", 0.0, 600.0,
+     FIELD(double, nav.guidance.peek_max_s)},
     {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0, 0.95,
      FIELD(double, nav.guidance.hysteresis)},
     {"yaw-rate-gain", "T1: yaw rate per degree of bearing error (1/s)", 0.0, 20.0,
