@@ -303,13 +303,27 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
     r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
   const bool tracked = hint.track || (std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y));
-  if (params_.weak_rotor_needs_track && !tracked && r.tower_index >= 0 && !tower.two_edges &&
-      r.blades.size() < 3 && !std::isfinite(r.spinner.radius_px)) {
+  if (params_.weak_rotor_needs_track && !tracked && !std::isfinite(r.spinner.radius_px) &&
+      ((r.tower_index >= 0 && !tower.two_edges && r.blades.size() < 3) ||
+       (r.blades.size() == 2 && seen_blade_bodies() < 2))) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
     return false;
   }
   return true;
+}
+
+int Detector::seen_blade_bodies() const {
+  const Detection& r = result_;
+  int seen = 0;
+  for (const Blade& b : r.blades)
+    for (const BladeAxis& a : r.axes)
+      if (a.solid &&
+          angle_between_deg(axis_angle_deg(a), b.angle_deg) <= params_.seen_blade_axis_deg) {
+        ++seen;
+        break;
+      }
+  return seen;
 }
 
 bool Detector::tower_above_hub(const Tower& tower, double roll_deg) const {

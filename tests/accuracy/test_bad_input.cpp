@@ -95,9 +95,10 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
   // distant mast's legs read as a tower here, and a pair leaning off the vertical is refused
   // (0 and 0 before, since a tower may not rise far above the hub; 1 and 0 before that; 7 and
   // 0 before the body and chord tests, 33 and 72 before two blade bodies were required, 39 and
-  // 143 before session 4). On seeds 1, 2, 3 and 11: 0-3 scenes, and on seed 1 one scene (view
-  // 197, a building's dark face) translating on 4 frames (0-5 scenes and none before). Issue 7
-  // wants none: these only tighten.
+  // 143 before session 4). On seeds 1-10: 7 scenes, and one (seed 9, view 130: a building's
+  // dark strip behind a lattice mast) translating on 4 frames (session 28; seed 1's view 197
+  // translated too until a track needed two seen blades as bodies to start). Issue 7 wants
+  // none: these only tighten.
   EXPECT_LE(scenes_with_hub, 1);
   EXPECT_EQ(t.translations, 0);
 }

@@ -177,7 +177,11 @@ TEST(HardCases, ADownBladeCrossingATowerEdge) {
     s.pose.pitch_deg = s.pose.roll_deg = 0.0;
     const auto r = render(s);
     Detector detector;
-    const Detection& d = detector.detect(r.grey, 0.0);
+    // On the approach a track is held: at one of these poses only one of two blades seen is a
+    // body, too weak to start a track on but not to keep one.
+    SearchHint held;
+    held.track = true;
+    const Detection& d = detector.detect(r.grey, 0.0, held);
     ASSERT_TRUE(d.found) << to_string(d.failure);
     const FrameEstimate e = estimate_frame(d, detector.edge_detector().smoothed(), 0.0, 0.0,
                                            s.intrinsics, s.turbine.data_sheet());

@@ -485,3 +485,58 @@ TEST(Spinner, CloseUpItMendsAHubWhereTheBladeEdgesCrossOffIt) {
   EXPECT_LT(hub_error(d, r.truth), 1.5);
   EXPECT_NEAR(d.spinner.radius_px, 26.5, 1.5);
 }
+
+TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  DetectorParams lax;
+  lax.weak_rotor_needs_track = false;
+  // Structures seed 1, view 197: a building's dark face between its corner and a lighter side
+  // as a tower 43 m off, a power line's two conductors as one blade body, a mast's guy wire as
+  // another blade (no body), and the third, expected opposite them, on the building's roof line.
+  // A track started there and the UAV climbed on 4 of 5 frames.
+  const SceneSpec building = test::structures_view(1, 197, k);
+  const auto b = render(building);
+  Detector detector(lax);
+  const Detection& lax_found = detector.detect(b.grey, building.pose.roll_deg);
+  ASSERT_TRUE(lax_found.found && lax_found.blades.size() == 2)
+      << "the scene no longer shows the case";
+  detector.set_params(DetectorParams{});
+  // (The other tower candidates tried after it fail on their own reasons.)
+  EXPECT_FALSE(detector.detect(b.grey, building.pose.roll_deg).found);
+
+  // A turbine seen so, its second blade's edges too faint (accuracy views of seed 77): not
+  // started on, but kept by a track.
+  std::mt19937_64 rng(77);
+  int cases = 0;
+  for (int i = 0; i < 120 && cases < 2; ++i) {
+    const SceneSpec view = random_view(rng, k);
+    const auto r = render(view);
+    detector.set_params(lax);
+    const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
+    if (!d.found || d.blades.size() != 2 || std::isfinite(d.spinner.radius_px) ||
+        hub_error(d, r.truth) > 3.0)
+      continue;
+    int seen = 0;
+    for (const Blade& blade : d.blades)
+      for (const BladeAxis& a : d.axes)
+        if (a.solid && angle_between_deg(axis_angle_deg(a), blade.angle_deg) <= 12.0) {
+          ++seen;
+          break;
+        }
+    if (seen != 1) continue;
+    ++cases;
+    const cv::Point2f hub = d.hub;
+    const float width = d.scale_px;
+    detector.set_params(DetectorParams{});
+    const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
+    EXPECT_FALSE(scratch.found && scratch.blades.size() == 2 && hub_error(scratch, r.truth) <= 3.0)
+        << "view " << i;
+    SearchHint track;
+    track.hub = hub + cv::Point2f(2.f, 0.f);
+    track.tower_width_px = width;
+    const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track);
+    ASSERT_TRUE(kept.found) << "view " << i << ": " << to_string(kept.failure);
+    EXPECT_LT(hub_error(kept, r.truth), 5.0) << "view " << i;
+  }
+  EXPECT_EQ(cases, 2) << "the views no longer show the case";
+}

@@ -58,6 +58,11 @@ struct DetectorParams {
   // scenes of seeds 1-10 that showed a hub, against 10 of 265 turbines found from scratch):
   // without a track such a rotor needs a third blade or its spinner's outline as well.
   bool weak_rotor_needs_track = true;
+  // So does a rotor of two blades seen of which only one is a body, the hub fixed with the third
+  // blade only expected: a guyed mast's wire and a power line's pair of conductors crossing over
+  // a building's face (structure scene 1/197, translating); an axis within this of a blade's
+  // direction is that blade's.
+  double seen_blade_axis_deg = 12.0;
   // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
   // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
   // angle below) continues them. A building's corner or a pylon's leg going on far above
@@ -177,6 +182,8 @@ class Detector {
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
   bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
+  // Blades seen (not only expected) whose direction a solid axis follows.
+  int seen_blade_bodies() const;
   // Does `tower` rise farther above the hub than a tower under a rotor can?
   bool tower_above_hub(const Tower& tower, double roll_deg) const;
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
