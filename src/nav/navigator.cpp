@@ -135,14 +135,13 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
                               params_.turbine, params_.estimator);
 }
 
-void Navigator::check_tower_range_on_spinner(const Detection& d, double roll_deg, double pitch_deg,
+void Navigator::check_tower_range_on_spinner(const RangeEstimate& spinner, const Detection& d,
+                                             double roll_deg, double pitch_deg,
                                              const Intrinsics& work_camera) {
-  if (!estimate_.range.ok() || !tracker_.measured()) return;
-  const RangeEstimate spinner = range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
-                                                   params_.turbine, params_.spinner_range);
-  if (!spinner.ok() || std::abs(estimate_.range.distance_m - spinner.distance_m) <=
-                           params_.spinner_range.tower_agree_sigmas *
-                               std::hypot(estimate_.range.sigma_m, spinner.sigma_m))
+  if (!estimate_.range.ok() || !spinner.ok() ||
+      std::abs(estimate_.range.distance_m - spinner.distance_m) <=
+          params_.spinner_range.tower_agree_sigmas *
+              std::hypot(estimate_.range.sigma_m, spinner.sigma_m))
     return;
   // Flight 43 at 32 m: a blade's edge and the tower's limb read 23 m for 2 s, the distance
   // filter restarted on them, and the chords learned from them. The pair's axis puts the gap
@@ -152,16 +151,14 @@ void Navigator::check_tower_range_on_spinner(const Detection& d, double roll_deg
                             params_.turbine, params_.estimator);
 }
 
-void Navigator::range_from_spinner_outline(double time_s, const Detection& d, double roll_deg,
-                                           double pitch_deg, const Intrinsics& work_camera) {
+void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& spinner,
+                                           const Detection& d, double roll_deg, double pitch_deg,
+                                           const Intrinsics& work_camera) {
   // The spinner's outline reads the range to a percent or two where the chords drift by several
   // with the view: it stands in for them too.
   const bool from_chords =
       estimate_.range.ok() && std::strcmp(estimate_.range.reason, "blade-chord") == 0;
-  if ((estimate_.range.ok() && !from_chords) || !tracker_.measured()) return;
-  const RangeEstimate spinner = range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
-                                                   params_.turbine, params_.spinner_range);
-  if (!spinner.ok()) return;
+  if ((estimate_.range.ok() && !from_chords) || !spinner.ok()) return;
   estimate_.range = spinner;
   // The chords learn from it as from the tower: near the inspection point the tower may show
   // one edge for long, and chords learned farther out read a few percent off.
@@ -262,9 +259,14 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
-  check_tower_range_on_spinner(d, roll_deg, pitch_deg, work_camera);
+  // The spinner's outline, read once: a check on the tower's range, and a stand-in for it.
+  const RangeEstimate spinner =
+      fresh ? range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera, params_.turbine,
+                                 params_.spinner_range)
+            : RangeEstimate{};
+  check_tower_range_on_spinner(spinner, d, roll_deg, pitch_deg, work_camera);
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
-  range_from_spinner_outline(time_s, d, roll_deg, pitch_deg, work_camera);
+  range_from_spinner_outline(time_s, spinner, d, roll_deg, pitch_deg, work_camera);
   distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
                    distance_rate);
   hold(held_range_, distance_, time_s, distance_rate * dt);

@@ -174,39 +174,39 @@ void find_towers(const std::vector<Segment>& lines, const cv::Mat& grey, double 
   // in front of the tower leaves of it the piece between the nacelle and the blade.
   const float lowest_needed = static_cast<float>(image.height * (1.0 - params.bottom_margin_frac));
   const float max_gap = static_cast<float>(std::max(2.0, params.max_gap_frac * image.height));
-  std::vector<Edge> edges;
-  std::vector<int> chain;
-  for (const double span_frac : {params.min_span_frac, params.hidden_min_span_frac}) {
-    const float min_span = static_cast<float>(span_frac * image.height);
-    // A pass that keeps no edge leaves all_edges as it was for the next.
-    for (Edge& e : all_edges) {
-      chain = e.lines;
-      std::sort(chain.begin(), chain.end(),
-                [&](int a, int b) { return lines[a].bottom_y() > lines[b].bottom_y(); });
-      if (lines[chain.front()].bottom_y() < lowest_needed) continue;
-      float reach = lines[chain.front()].top_y();
-      size_t kept = 1;
-      for (; kept < chain.size(); ++kept) {
-        const Segment& s = lines[chain[kept]];
-        if (s.bottom_y() < reach - max_gap) break;
-        reach = std::min(reach, s.top_y());
-      }
-      chain.resize(kept);
-      if (lines[chain.front()].bottom_y() - reach < min_span) continue;
-      e.top = reach;
-      e.bottom = lines[chain.front()].bottom_y();
-      e.lines = chain;
-      e.longest = chain.front();
-      e.length_sum = 0.f;
-      for (int i : chain) {
-        if (lines[i].length() > lines[e.longest].length()) e.longest = i;
-        e.length_sum += lines[i].length();
-        tower_segment[i] = 1;
-      }
-      e.x_bottom = x_at_y(lines[e.longest], bottom);
-      edges.push_back(std::move(e));
+  float longest_span = 0.f;
+  for (Edge& e : all_edges) {
+    std::vector<int>& chain = e.lines;
+    std::sort(chain.begin(), chain.end(),
+              [&](int a, int b) { return lines[a].bottom_y() > lines[b].bottom_y(); });
+    e.bottom = lines[chain.front()].bottom_y();
+    float reach = lines[chain.front()].top_y();
+    size_t kept = 1;
+    for (; kept < chain.size(); ++kept) {
+      const Segment& s = lines[chain[kept]];
+      if (s.bottom_y() < reach - max_gap) break;
+      reach = std::min(reach, s.top_y());
     }
-    if (!edges.empty()) break;
+    chain.resize(kept);
+    e.top = reach;
+    if (e.bottom >= lowest_needed) longest_span = std::max(longest_span, e.bottom - e.top);
+  }
+  const float long_span = static_cast<float>(params.min_span_frac * image.height);
+  const float min_span = longest_span >= long_span
+                             ? long_span
+                             : static_cast<float>(params.hidden_min_span_frac * image.height);
+  std::vector<Edge> edges;
+  for (Edge& e : all_edges) {
+    if (e.bottom < lowest_needed || e.bottom - e.top < min_span) continue;
+    e.longest = e.lines.front();
+    e.length_sum = 0.f;
+    for (int i : e.lines) {
+      if (lines[i].length() > lines[e.longest].length()) e.longest = i;
+      e.length_sum += lines[i].length();
+      tower_segment[i] = 1;
+    }
+    e.x_bottom = x_at_y(lines[e.longest], bottom);
+    edges.push_back(std::move(e));
   }
   std::sort(edges.begin(), edges.end(),
             [](const Edge& a, const Edge& b) { return a.x_bottom < b.x_bottom; });

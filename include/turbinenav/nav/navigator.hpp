@@ -152,14 +152,15 @@ class Navigator {
                               const Intrinsics& work_camera);
   void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
                                  const Intrinsics& work_camera);
-  // The tower's range, where the spinner's outline reads one far from it, is a wrong pair's:
-  // the outline's replaces it before the chords learn from it.
-  void check_tower_range_on_spinner(const Detection& d, double roll_deg, double pitch_deg,
+  // The tower's range, where the spinner's outline reads one (`spinner`) far from it, is a wrong
+  // pair's: the outline's replaces it before the chords learn from it.
+  void check_tower_range_on_spinner(const RangeEstimate& spinner, const Detection& d,
+                                    double roll_deg, double pitch_deg,
                                     const Intrinsics& work_camera);
   void range_from_blade_chord(double time_s, const Detection& d, double roll_deg, double pitch_deg,
                               const Intrinsics& work_camera);
-  void range_from_spinner_outline(double time_s, const Detection& d, double roll_deg,
-                                  double pitch_deg, const Intrinsics& work_camera);
+  void range_from_spinner_outline(double time_s, const RangeEstimate& spinner, const Detection& d,
+                                  double roll_deg, double pitch_deg, const Intrinsics& work_camera);
 
   NavigatorParams params_;
   Detector detector_;
