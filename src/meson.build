@@ -29,6 +29,7 @@ core_sources = files(
   'draw/annotate.cpp',
   'draw/canvas.cpp',
   'draw/overlay.cpp',
+  'estimation/down_blade.cpp',
   'estimation/estimator.cpp',
   'estimation/one_edge_yaw.cpp',
   'estimation/other_tower_edge.cpp',

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/angles.hpp"
+#include "turbinenav/estimation/down_blade.hpp"
 #include "turbinenav/tracking/camera_turn.hpp"
 
 namespace turbinenav {
@@ -65,6 +66,9 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, double roll_deg, doub
   // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`.
   const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
   const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
+  const double middle_y = 0.5 * (edges.y_from + edges.y_to);
+  // Inside the outline of the blade hanging in front of the tower an edge is the blade's.
+  if (down_blade_span_at(middle_y, d, estimate_, roll_deg).contains(edge.x_at(middle_y))) return;
   const bool sided = estimate_.single_edge_as_left.ok() && estimate_.single_edge_as_right.ok();
   auto read = [&](double known_deg, double known_sigma_deg) {
     return relative_yaw_from_one_edge(

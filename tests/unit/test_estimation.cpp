@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include "rendered.hpp"
+#include "turbinenav/estimation/down_blade.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/one_edge_yaw.hpp"
 
@@ -642,4 +645,66 @@ TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
   EXPECT_GE(views, 6);
   EXPECT_GE(sharp, 3);
   EXPECT_GE(completed, sharp - 1);
+}
+
+namespace {
+
+// A rotor found at `hub` with solid blade axes of `chord` px at `blades_deg`.
+std::pair<Detection, FrameEstimate> rotor_seen(cv::Point2f hub, std::vector<double> blades_deg,
+                                               double chord) {
+  Detection d;
+  d.found = true;
+  d.hub = hub;
+  FrameEstimate e;
+  e.hub_sigma_px = 1.0;
+  e.blade_sigma_deg = 1.0;
+  for (const double angle : blades_deg) {
+    BladeAxis a;
+    a.point = cv::Point2d(hub.x, hub.y);
+    a.direction = cv::Point2d(std::sin(deg2rad(angle)), -std::cos(deg2rad(angle)));
+    a.chord_px = chord;
+    a.solid = true;
+    d.axes.push_back(a);
+    e.blades_deg[e.blade_count++] = angle;
+  }
+  return {d, e};
+}
+
+}  // namespace
+
+TEST(Estimation, TheDownBladesOutlineIsWhereItsAngleAndChordPutIt) {
+  // Straight down: its chord about the hub's column, widened by the hub's sigma only.
+  auto [d, e] = rotor_seen({200.f, 100.f}, {60.0, 180.0, 300.0}, 30.0);
+  e.blade_sigma_deg = 0.0;
+  RowSpan span = down_blade_span_at(150.0, d, e, 0.0);
+  ASSERT_TRUE(span.ok());
+  EXPECT_NEAR(span.left_x, 200.0 - 15.0 - 1.0, 0.05);
+  EXPECT_NEAR(span.right_x, 200.0 + 15.0 + 1.0, 0.05);
+  EXPECT_FALSE(span.contains(200.0 - 17.0));
+  EXPECT_TRUE(span.contains(200.0 + 15.5));
+
+  // Unseen, it is where the two upper blades put it; leaning 20 degrees clockwise from down it
+  // runs down to the left, and a row crosses it 1 / cos 20 as wide.
+  auto [d2, e2] = rotor_seen({200.f, 100.f}, {80.0, 320.0}, 30.0);
+  e2.blade_sigma_deg = 0.0;
+  span = down_blade_span_at(150.0, d2, e2, 0.0);
+  ASSERT_TRUE(span.ok());
+  const double axis = 200.0 - 50.0 * std::tan(deg2rad(20.0));
+  const double half = 15.0 / std::cos(deg2rad(20.0)) + 1.0;
+  EXPECT_NEAR(span.left_x, axis - half, 0.05);
+  EXPECT_NEAR(span.right_x, axis + half, 0.05);
+
+  // Seen, it is where it is seen, not where the others put it.
+  auto [d3, e3] = rotor_seen({200.f, 100.f}, {60.0, 185.0, 300.0}, 30.0);
+  span = down_blade_span_at(150.0, d3, e3, 0.0);
+  ASSERT_TRUE(span.ok());
+  EXPECT_NEAR(0.5 * (span.left_x + span.right_x), 200.0 - 50.0 * std::tan(deg2rad(5.0)), 0.05);
+
+  // No span above the hub, without the rotor, or without a blade's chord.
+  EXPECT_FALSE(down_blade_span_at(90.0, d, e, 0.0).ok());
+  d.found = false;
+  EXPECT_FALSE(down_blade_span_at(150.0, d, e, 0.0).ok());
+  for (BladeAxis& a : d2.axes)
+    a.solid = false;
+  EXPECT_FALSE(down_blade_span_at(150.0, d2, e2, 0.0).ok());
 }

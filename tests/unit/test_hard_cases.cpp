@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "rendered.hpp"
+#include "turbinenav/estimation/down_blade.hpp"
 #include "turbinenav/sim/closed_loop.hpp"
 
 using namespace turbinenav;
@@ -350,4 +351,56 @@ TEST(HardCases, TheTowersEdgesAreMeasuredBelowTheHubNotUpTheNacelle) {
       r.truth.distance_tower_m);
   EXPECT_GT(e.tower_edges.y_from, d.hub.y);
   EXPECT_LT(e.range.distance_m, 1.12 * r.truth.distance_tower_m);
+}
+
+TEST(HardCases, AnEdgeInsideTheBladeHangingInFrontOfTheTowerIsTheBlades) {
+  // Closed-loop flights 38 (47 m, 9 degrees off the axis) and 43 (47 m, -16 degrees): the blade
+  // pointing down covers one of the tower's limbs, and the only edge found is often that blade's.
+  // Read as the tower's it put the axis 9 px off and the UAV arrived 10 and 11 degrees off the
+  // rotor axis. Such an edge lies inside the down blade's outline, widened by its
+  // uncertainty; the tower's own edge beside it lies outside.
+  struct View {
+    int flight;
+    Eigen::Vector3d position;
+    double heading_deg;
+  };
+  const View views[] = {{38, {-0.521, 47.201, 82.120}, 184.33},
+                        {43, {11.708, 46.020, 75.414}, 190.11}};
+  int blade_edges = 0, blade_edges_inside = 0, limbs = 0, limbs_inside = 0;
+  for (const View& v : views) {
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      const SceneSpec s = loop_frame(v.flight, v.position, v.heading_deg, 0.0, 0.0, seed);
+      const auto r = render(s);
+      Detector detector;
+      const Detection& d = detector.detect(r.grey, 0.0);
+      if (!d.found) continue;
+      const FrameEstimate e = estimate_of(detector, d, s);
+      const TowerEdges& edges = e.tower_edges;
+      if (edges.left.ok() == edges.right.ok()) continue;
+      const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
+      const double y = 0.5 * (edges.y_from + edges.y_to);
+      const int row = static_cast<int>(std::lround(y));
+      ASSERT_LT(row, static_cast<int>(r.truth.tower_left_x.size()));
+      const double x = edge.x_at(y);
+      const double off_limb = std::min(std::abs(x - r.truth.tower_left_x[row]),
+                                       std::abs(x - r.truth.tower_right_x[row]));
+      const bool inside = down_blade_span_at(y, d, e, 0.0).contains(x);
+      if (off_limb > 4.0) {
+        ++blade_edges;
+        blade_edges_inside += inside;
+      } else if (off_limb < 1.5) {
+        ++limbs;
+        limbs_inside += inside;
+      }
+    }
+  }
+  std::printf(
+      "single edges: %d off the tower's limbs (%d inside the blade), %d on them (%d inside)\n",
+      blade_edges, blade_edges_inside, limbs, limbs_inside);
+  EXPECT_GE(blade_edges, 4);
+  EXPECT_EQ(blade_edges_inside, blade_edges);
+  // A blade's angle a degree or two off moves its outline over a limb just beside it: such a
+  // limb is lost, never more than one in four.
+  EXPECT_GE(limbs, 3);
+  EXPECT_LE(4 * limbs_inside, limbs);
 }
