@@ -72,8 +72,12 @@ Command Guidance::step(const GuidanceInput& in) {
                              : std::abs(in.yaw_deg);
   // Unknown yaw cannot show alignment: stay in T2 (and hold) until it is measured.
   const bool misaligned = !std::isfinite(in.yaw_deg) || yaw_off > yaw_tol;
-  const double dist_tol =
-      task_ == Task::kArrived ? p.distance_tolerance_m * leave : p.distance_tolerance_m;
+  // Likewise T3 closes in to the tolerance x (1 - h) before it arrives: an approach from far
+  // out that stopped at the tolerance's edge would end it there, where any error in the range
+  // puts the UAV outside.
+  const double dist_tol = task_ == Task::kArrived ? p.distance_tolerance_m * leave
+                          : task_ == Task::kT3    ? p.distance_tolerance_m * keep
+                                                  : p.distance_tolerance_m;
   const double distance_error = in.distance_m - p.desired_distance_m;
   const bool off_distance = !std::isfinite(in.distance_m) || std::abs(distance_error) > dist_tol;
   // Nor is a filter whose latest measurement is well outside the tolerance at the inspection

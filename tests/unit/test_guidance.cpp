@@ -279,6 +279,24 @@ TEST(Guidance, T3ApproachesToTheDesiredDistanceThenArrives) {
   EXPECT_EQ(g.task(), Task::kArrived);
 }
 
+TEST(Guidance, T3ClosesInPastTheToleranceEdgeBeforeItArrives) {
+  // Tolerance 1 m, hysteresis 0.3: an approach arrives within 0.7 m and leaves beyond 1.3 m.
+  // Closed-loop flights 6, 29 and 14 arrived on the tolerance's edge, 31 m on the range they
+  // measured, and a range 2-5 % short put them past 31.5 m.
+  Guidance g;
+  g.step(seen(0.0, 0.0, 45.0, 1.0));
+  ASSERT_EQ(g.task(), Task::kT3);
+  const Command edge = g.step(seen(0.0, 0.0, 30.9, 1.0));
+  EXPECT_EQ(g.task(), Task::kT3);
+  EXPECT_GT(edge.forward, 0.0);
+  g.step(seen(0.0, 0.0, 30.6, 1.0));
+  EXPECT_EQ(g.task(), Task::kArrived);
+  g.step(seen(0.0, 0.0, 31.2, 1.0));
+  EXPECT_EQ(g.task(), Task::kArrived);
+  g.step(seen(0.0, 0.0, 31.4, 1.0));
+  EXPECT_EQ(g.task(), Task::kT3);
+}
+
 TEST(Guidance, AlignmentHasABandSoNoisyYawDoesNotChatter) {
   Guidance g;  // tolerance 5, hysteresis 0.3: left below 3.5, entered again above 6.5
   g.step(seen(0.0, 0.0, 30.0, 6.0));
