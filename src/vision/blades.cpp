@@ -74,6 +74,49 @@ void group_blades(const std::vector<Segment>& lines, const std::vector<int>& sel
   blades.back().angle_deg = wrap_deg(rad2deg(std::atan2(acc.sx, acc.sy)));
 }
 
+namespace {
+
+// Whether the image angles `angles_deg` (from up) are blades of one three-bladed rotor seen from
+// some yaw within params.max_view_yaw_deg: from yaw psi the rotor's horizontal extents shrink
+// by cos psi, and blades 120 degrees apart in its plane open up to some 150 degrees or close
+// to some 80 in the image at 60 degrees off the axis. Each angle is taken back into the rotor's
+// plane at cos psi and each pair must be vote_angle +- tolerance apart there.
+bool fits_rotor(const double* angles_deg, int n, bool any_view, const BladeParams& p) {
+  const double min_cos = std::cos(deg2rad(std::clamp(p.max_view_yaw_deg, 0.0, 85.0)));
+  const int steps = any_view && p.max_view_yaw_deg > 0.0 ? p.view_yaw_steps : 0;
+  double sin_a[3], cos_a[3];
+  for (int i = 0; i < n; ++i) {
+    sin_a[i] = std::sin(deg2rad(angles_deg[i]));
+    cos_a[i] = std::cos(deg2rad(angles_deg[i]));
+  }
+  for (int k = 0; k <= steps; ++k) {
+    const double c = 1.0 - (1.0 - min_cos) * k / std::max(steps, 1);
+    double plane_deg[3];
+    for (int i = 0; i < n; ++i)
+      plane_deg[i] = rad2deg(std::atan2(sin_a[i] / c, cos_a[i]));
+    bool all = true;
+    for (int i = 0; i < n && all; ++i)
+      for (int j = i + 1; j < n && all; ++j)
+        all = std::abs(angle_between_deg(plane_deg[i], plane_deg[j]) - p.vote_angle_deg) <=
+              p.vote_tolerance_deg;
+    if (all) return true;
+  }
+  return false;
+}
+
+// A pair as the image shows it (`any_view` false), or as some view might.
+bool consistent(const Blade& a, const Blade& b, const BladeParams& p, bool any_view = false) {
+  const double angles[2] = {a.angle_deg, b.angle_deg};
+  return fits_rotor(angles, 2, any_view, p);
+}
+
+bool consistent(const Blade& a, const Blade& b, const Blade& c, const BladeParams& p) {
+  const double angles[3] = {a.angle_deg, b.angle_deg, c.angle_deg};
+  return fits_rotor(angles, 3, true, p);
+}
+
+}  // namespace
+
 void vote_blades(std::vector<Blade>& blades, const BladeParams& params,
                  std::vector<Blade>& rejected) {
   rejected.clear();
@@ -81,8 +124,7 @@ void vote_blades(std::vector<Blade>& blades, const BladeParams& params,
     b.votes = 0;
   for (size_t i = 0; i < blades.size(); ++i) {
     for (size_t j = i + 1; j < blades.size(); ++j) {
-      const double between = angle_between_deg(blades[i].angle_deg, blades[j].angle_deg);
-      if (std::abs(between - params.vote_angle_deg) > params.vote_tolerance_deg) {
+      if (!consistent(blades[i], blades[j], params)) {
         ++blades[i].votes;
         ++blades[j].votes;
       }
@@ -94,21 +136,9 @@ void vote_blades(std::vector<Blade>& blades, const BladeParams& params,
   blades.erase(std::remove_if(blades.begin(), blades.end(), is_false), blades.end());
 }
 
-namespace {
-
-bool consistent(const Blade& a, const Blade& b, const BladeParams& p) {
-  const double between = angle_between_deg(a.angle_deg, b.angle_deg);
-  return std::abs(between - p.vote_angle_deg) <= p.vote_tolerance_deg;
-}
-
-}  // namespace
-
 bool is_rotor(const std::vector<Blade>& blades, const BladeParams& params) {
-  if (blades.size() < 2 || blades.size() > 3) return false;
-  for (size_t i = 0; i < blades.size(); ++i)
-    for (size_t j = i + 1; j < blades.size(); ++j)
-      if (!consistent(blades[i], blades[j], params)) return false;
-  return true;
+  if (blades.size() == 2) return consistent(blades[0], blades[1], params);
+  return blades.size() == 3 && consistent(blades[0], blades[1], blades[2], params);
 }
 
 bool best_rotor(const std::vector<Blade>& groups, const BladeParams& params,
@@ -120,16 +150,15 @@ bool best_rotor(const std::vector<Blade>& groups, const BladeParams& params,
   for (int size = 3; size >= 2 && picked == 0; --size) {
     for (size_t i = 0; i < n; ++i) {
       for (size_t j = i + 1; j < n; ++j) {
-        if (!consistent(groups[i], groups[j], params)) continue;
+        // Every pair of a triple must fit some view: a cheap test before the triple's.
+        if (!consistent(groups[i], groups[j], params, size == 3)) continue;
         if (size == 2) {
           const float len = groups[i].length_sum + groups[j].length_sum;
           if (len > best) best = len, pick[0] = i, pick[1] = j, picked = 2;
           continue;
         }
         for (size_t k = j + 1; k < n; ++k) {
-          if (!consistent(groups[i], groups[k], params) ||
-              !consistent(groups[j], groups[k], params))
-            continue;
+          if (!consistent(groups[i], groups[j], groups[k], params)) continue;
           const float len = groups[i].length_sum + groups[j].length_sum + groups[k].length_sum;
           if (len > best) best = len, pick[0] = i, pick[1] = j, pick[2] = k, picked = 3;
         }

@@ -54,6 +54,36 @@ TEST(Blades, VotingToleratesPerspectiveSkewWithinTwentyDegrees) {
   EXPECT_FALSE(is_rotor({blade(0), blade(60)}, BladeParams{}));
 }
 
+TEST(Blades, ThreeBladesSeenFromTheSideAreARotorTwoAreJudgedInTheImage) {
+  // 55 degrees off the axis the rotor's horizontal extents shrink by cos 55: blades at 10, 130
+  // and 250 degrees in its plane are seen at 6, 139 and 226, pairs 133, 87 and 140 apart.
+  const double c = std::cos(55.0 * CV_PI / 180.0);
+  std::vector<Blade> seen;
+  for (const double plane : {10.0, 130.0, 250.0}) {
+    const double a = plane * CV_PI / 180.0;
+    seen.push_back(
+        blade(std::fmod(std::atan2(std::sin(a) * c, std::cos(a)) * 180.0 / CV_PI + 360.0, 360.0)));
+  }
+  EXPECT_TRUE(is_rotor(seen, BladeParams{}));
+  BladeParams in_the_image;
+  in_the_image.max_view_yaw_deg = 0.0;
+  EXPECT_FALSE(is_rotor(seen, in_the_image));
+  // A pair says nothing of the view: 87 degrees apart is no pair of one rotor's blades.
+  EXPECT_FALSE(is_rotor({seen[1], seen[2]}, BladeParams{}));
+  // Nor is any view a rotor of blades a quarter turn apart, or of two nearly opposite.
+  EXPECT_FALSE(is_rotor({blade(0), blade(90), blade(180)}, BladeParams{}));
+  EXPECT_FALSE(is_rotor({blade(0), blade(170), blade(200)}, BladeParams{}));
+  // Past the yaw allowed the triple is not one either.
+  BladeParams near_the_axis;
+  near_the_axis.max_view_yaw_deg = 30.0;
+  EXPECT_FALSE(is_rotor(seen, near_the_axis));
+  // Among other groups the view-judged triple is the best rotor, whichever order they come in.
+  std::vector<Blade> groups = {seen[1], seen[2], blade(300, 20), seen[0]}, rotor, rest;
+  ASSERT_TRUE(best_rotor(groups, BladeParams{}, rotor, rest));
+  EXPECT_EQ(rotor.size(), 3u);
+  EXPECT_EQ(angles(rest), (std::vector<double>{300}));
+}
+
 TEST(Blades, TooManyFalseBladesOutvoteTheTrueOnesAndTheBestRotorIsTaken) {
   // Three real blades (long) and three strays: the paper's vote discards everything.
   const std::vector<Blade> groups = {blade(5, 300), blade(125, 280), blade(245, 260),

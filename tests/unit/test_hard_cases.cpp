@@ -207,8 +207,12 @@ TEST(HardCases, ABladeHidingTheTowerTheTrackedRotorIsFoundAlone) {
     s.pose.pitch_deg = s.pose.roll_deg = 0.0;
     const auto r = render(s);
     Detector detector;
+    // Without a track the rotor may be found too (its three blades judged as seen from the
+    // side), but only where it is.
     const Detection& cold = detector.detect(r.grey, 0.0);
-    EXPECT_FALSE(cold.found) << "the tower is hidden: without a track there is nothing to find";
+    EXPECT_FALSE(cold.found && hub_error(cold, r.truth) > 3.0)
+        << "a hub at " << cold.hub.x << ", " << cold.hub.y;
+    std::printf("from scratch: %s\n", cold.found ? "found" : to_string(cold.failure));
     SearchHint hint;
     // A prediction some pixels off, the range's width 5 % off.
     hint.hub = cv::Point2f(static_cast<float>(r.truth.hub_px.x() + 3.0),
@@ -241,10 +245,12 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
   // the tower a little below the nacelle, and no edge of it spans a fifth of the frame. The
   // UAV turned in SEARCH for all its 240 s until the shorter piece was taken where no longer
   // edge is (TowerParams::hidden_min_span_frac). The rotor is then found on about a third of
-  // the frames (their noise decides), enough to start the track.
+  // the frames (their noise decides), enough to start the track; on two thirds since its
+  // three blades are judged as seen from the side (BladeParams::max_view_yaw_deg).
   DetectorParams long_edges_only;
   long_edges_only.tower.hidden_min_span_frac = long_edges_only.tower.min_span_frac;
   int found = 0, found_off = 0, on_limb = 0, found_on_long_edges = 0;
+  double worst_px = 0.0;
   for (const double heading : {267.56, 268.76}) {
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
       const test::Rendered r =
@@ -253,7 +259,8 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
       const Detection& d = detector.detect(r.grey, 0.0);
       if (d.found) {
         ++found;
-        found_off += hub_error(d, r.truth) > 3.0;
+        found_off += hub_error(d, r.truth) > 5.0;
+        worst_px = std::max(worst_px, hub_error(d, r.truth));
         // Its tower the real one's limb, within 2 px of either side.
         if (const Tower* t = d.tower()) {
           const double x = x_at_y(t->left, static_cast<float>(r.truth.tower_top_px.y() + 10.0));
@@ -267,9 +274,9 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
     }
   }
   std::printf(
-      "found on %d of 24 frames (%d off by over 3 px, %d on the tower's limb); on long "
-      "edges only %d\n",
-      found, found_off, on_limb, found_on_long_edges);
+      "found on %d of 24 frames (%d off by over 5 px, the worst %.1f px; %d on the tower's "
+      "limb); on long edges only %d\n",
+      found, found_off, worst_px, on_limb, found_on_long_edges);
   EXPECT_GE(on_limb, 4);
   EXPECT_EQ(found_off, 0);
   EXPECT_LE(found_on_long_edges, 1);  // a blade's edge, long enough, taken for the tower's

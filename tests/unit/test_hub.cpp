@@ -338,10 +338,11 @@ TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
   EXPECT_FALSE(refused.found);
   EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
 
-  // A turbine seen so (accuracy view 71 of seed 77): not started on, but kept by a track.
-  std::mt19937_64 rng(77);
+  // A turbine seen so (view 65 of seed 78; seed 77's view 71 until its rotor, seen from the
+  // side, was found whole): not started on, but kept by a track.
+  std::mt19937_64 rng(78);
   SceneSpec view;
-  for (int i = 0; i <= 71; ++i)
+  for (int i = 0; i <= 65; ++i)
     view = random_view(rng, k);
   const auto r = render(view);
   detector.set_params(lax);
@@ -504,18 +505,21 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
   // (The other tower candidates tried after it fail on their own reasons.)
   EXPECT_FALSE(detector.detect(b.grey, building.pose.roll_deg).found);
 
-  // A turbine seen so, its second blade's edges too faint (accuracy views of seed 77): not
-  // started on, but kept by a track.
-  std::mt19937_64 rng(77);
-  int cases = 0;
-  for (int i = 0; i < 120 && cases < 2; ++i) {
-    const SceneSpec view = random_view(rng, k);
+  // A turbine seen so, its second blade's edges too faint (accuracy views 115 of seed 84 and
+  // 113 of seed 91; two of seed 77's until a rotor seen from the side was found with its third
+  // blade): not started on, but kept by a track.
+  const std::pair<int, int> views[] = {{84, 115}, {91, 113}};
+  for (const auto& [seed, index] : views) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    SceneSpec view;
+    for (int i = 0; i <= index; ++i)
+      view = random_view(rng, k);
     const auto r = render(view);
     detector.set_params(lax);
     const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
-    if (!d.found || d.blades.size() != 2 || std::isfinite(d.spinner.radius_px) ||
-        hub_error(d, r.truth) > 3.0)
-      continue;
+    ASSERT_TRUE(d.found && d.blades.size() == 2 && !std::isfinite(d.spinner.radius_px) &&
+                hub_error(d, r.truth) <= 3.0)
+        << "seed " << seed << " view " << index << " no longer shows the case";
     int seen = 0;
     for (const Blade& blade : d.blades)
       for (const BladeAxis& a : d.axes)
@@ -523,20 +527,19 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
           ++seen;
           break;
         }
-    if (seen != 1) continue;
-    ++cases;
+    ASSERT_EQ(seen, 1) << "seed " << seed << " view " << index << " no longer shows the case";
     const cv::Point2f hub = d.hub;
     const float width = d.scale_px;
     detector.set_params(DetectorParams{});
     const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
     EXPECT_FALSE(scratch.found && scratch.blades.size() == 2 && hub_error(scratch, r.truth) <= 3.0)
-        << "view " << i;
+        << "seed " << seed << " view " << index;
     SearchHint track;
     track.hub = hub + cv::Point2f(2.f, 0.f);
     track.tower_width_px = width;
     const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track);
-    ASSERT_TRUE(kept.found) << "view " << i << ": " << to_string(kept.failure);
-    EXPECT_LT(hub_error(kept, r.truth), 5.0) << "view " << i;
+    ASSERT_TRUE(kept.found) << "seed " << seed << " view " << index << ": "
+                            << to_string(kept.failure);
+    EXPECT_LT(hub_error(kept, r.truth), 5.0) << "seed " << seed << " view " << index;
   }
-  EXPECT_EQ(cases, 2) << "the views no longer show the case";
 }

@@ -19,6 +19,10 @@ struct BladeParams {
   double vote_angle_deg = 120.0;
   double vote_tolerance_deg = 20.0;
   int vote_limit = 3;  // this many votes or more = a false blade
+  // Blades are judged 120 degrees apart in the rotor's plane as seen from any yaw up to this
+  // (0: in the image, as the paper does), tried at this many steps of cos psi.
+  double max_view_yaw_deg = 60.0;
+  int view_yaw_steps = 24;
 };
 
 struct Blade {
@@ -44,7 +48,9 @@ void group_blades(const std::vector<Segment>& lines, const std::vector<int>& sel
 void vote_blades(std::vector<Blade>& blades, const BladeParams& params,
                  std::vector<Blade>& rejected);
 
-// Two or three blades, every pair `vote_angle` +- tolerance apart.
+// Two blades `vote_angle` +- tolerance apart in the image; three so apart in the rotor's plane
+// as seen from some yaw up to max_view_yaw_deg. Pairs, in the vote too, are judged in the
+// image: two angles alone fit some view too easily.
 bool is_rotor(const std::vector<Blade>& blades, const BladeParams& params);
 
 // When the vote leaves no rotor (the paper: "too many blades ... the voting

@@ -201,6 +201,7 @@ class Detector {
   std::vector<int> selected_;
   std::vector<int> tower_order_;
   std::vector<Blade> groups_;
+  std::vector<Blade> best_, rejected_best_;  // best_rotor's pick of groups_, and the rest
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
   SpinnerFinder spinner_finder_;
