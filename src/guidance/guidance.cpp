@@ -49,6 +49,13 @@ Command Guidance::step(const GuidanceInput& in) {
       in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m > centre_aim_m)
     aim_low_ = true;
   if (in.fresh && in.distance_m < centre_aim_m) aim_low_ = false;
+  aim_y_ = p.aim_y;
+  if (aim_low_) {
+    aim_y_ = p.low_aim_y;
+    if (in.height > 0 && in.tower_width_px > 0.0)
+      aim_y_ = std::clamp(p.aim_room_widths * in.tower_width_px / in.height, p.low_aim_y,
+                          std::max(p.aim_y, p.low_aim_y));
+  }
   // Bearing and elevation of the hub from the aim point, in degrees.
   const double bearing = rad2deg(std::atan((in.hub_x - p.aim_x * in.width) / in.focal_px));
   const double below = rad2deg(std::atan((in.hub_y - aim_y() * in.height) / in.focal_px));

@@ -337,6 +337,9 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;
+  const double known_range = std::isfinite(in.distance_m) ? in.distance_m : in.held_distance_m;
+  if (known_range > 0.0)
+    in.tower_width_px = camera.fx * params_.turbine.tower_top_diameter / known_range;
   in.time_s = time_s;
   f.command = guidance_.step(in);
   f.task = guidance_.task();

@@ -162,6 +162,29 @@ TEST(Guidance, ARangeOnlyHeldFarOutAimsTheHubHigherSoTheUavDescends) {
   EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
 }
 
+TEST(Guidance, TheRaisedAimLeavesTheBladePointingUpInTheFrame) {
+  // Closed-loop flights 27 and 33 held a range 38-47 m out with the hub a quarter of the frame
+  // from its top: the blade pointing up, measured up to 4 tower widths from the hub, left the
+  // frame, the rotor was lost there and not found again. The hub is kept 5 tower widths down.
+  Guidance g;
+  GuidanceInput in = held(90.0, 2.0, 0.0);
+  in.tower_width_px = kFocal * 2.6 / 90.0;  // 12 px: 60 px of room, under a quarter
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), GuidanceParams{}.low_aim_y);
+  in.held_distance_m = 45.0;
+  in.tower_width_px = kFocal * 2.6 / 45.0;  // 24 px: 120 px of room
+  g.step(in);
+  EXPECT_NEAR(g.aim_y() * in.height, 5.0 * in.tower_width_px, 1e-9);
+  // Nearer than the room left at the centre, the centre.
+  in.tower_width_px = 30.0;
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), 0.5);
+  // Without a width known the raised aim is as set.
+  in.tower_width_px = NAN;
+  g.step(in);
+  EXPECT_DOUBLE_EQ(g.aim_y(), GuidanceParams{}.low_aim_y);
+}
+
 TEST(Guidance, AYawHeldFromBeforeAlignsOnlyWhileSurelyOffAndNeverArrives) {
   Guidance g;
   // The tower hidden behind a blade: the filters have lost range and yaw, both held.

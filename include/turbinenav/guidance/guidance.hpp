@@ -35,6 +35,10 @@ struct GuidanceParams {
   // than against ground of its own grey. Kept until reset or the UAV nears the inspection
   // point: a track lost for a moment is most often the same turbine found again.
   double low_aim_y = 0.25;
+  // Yet never so high that the blade pointing up leaves the frame where it is measured: its
+  // axis is fitted up to 4 tower widths from the hub (BladeAxisParams::last_station_widths).
+  // The hub stays this many tower widths (at the range known) below the frame's top.
+  double aim_room_widths = 5.0;
   // Near the inspection point the rotor's top is what leaves the frame, and its upper blades
   // with it: within this factor of the desired distance the hub is aimed at aim_y again once a
   // range is measured, and the aim goes up only on a range held surely beyond it.
@@ -84,20 +88,26 @@ struct GuidanceInput {
   int width = 0, height = 0;  // frame size
   double focal_px = 0.0;
   double time_s = NAN;  // the frame's timestamp; without it no peek (peek_speed)
+  // The tower top's width in pixels at the range filtered or held (NaN when neither is known).
+  double tower_width_px = NAN;
 };
 
 class Guidance {
  public:
-  explicit Guidance(const GuidanceParams& params = {}) : params_(params) {}
+  explicit Guidance(const GuidanceParams& params = {}) : params_(params), aim_y_(params.aim_y) {}
 
   const GuidanceParams& params() const { return params_; }
   void set_params(const GuidanceParams& params) { params_ = params; }
 
   Command step(const GuidanceInput& input);
   Task task() const { return task_; }
-  // The aim point's height now, a fraction of the frame (aim_y or low_aim_y).
-  double aim_y() const { return aim_low_ ? params_.low_aim_y : params_.aim_y; }
-  void reset() { task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false, peek_since_s_ = NAN; }
+  // The aim point's height at the last step, a fraction of the frame (aim_y, or low_aim_y as
+  // far as aim_room_widths allows).
+  double aim_y() const { return aim_y_; }
+  void reset() {
+    task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false, peek_since_s_ = NAN;
+    aim_y_ = params_.aim_y;
+  }
 
  private:
   GuidanceParams params_;
@@ -105,6 +115,7 @@ class Guidance {
   double last_side_ = 1.0;     // +1: the hub was last seen right of the aim point
   bool aim_low_ = false;       // a range had to be held far out since the last reset
   double peek_since_s_ = NAN;  // when the peek began; NaN when none since a yaw was measured
+  double aim_y_ = GuidanceParams{}.aim_y;
 };
 
 }  // namespace turbinenav
