@@ -317,12 +317,20 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   const bool tracked = hint.track || (std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y));
   if (params_.weak_rotor_needs_track && !tracked && !std::isfinite(r.spinner.radius_px) &&
       ((r.tower_index >= 0 && !tower.two_edges && r.blades.size() < 3) ||
-       (r.blades.size() == 2 && seen_blade_bodies() < 2))) {
+       (r.blades.size() == 2 && seen_blade_bodies() < 2) ||
+       (r.blades.size() == 3 && !(r.tower_index >= 0 && tower.two_edges) &&
+        !seen_in_the_image()))) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
     return false;
   }
   return true;
+}
+
+bool Detector::seen_in_the_image() const {
+  BladeParams in_the_image = params_.blades;
+  in_the_image.max_view_yaw_deg = 0.0;
+  return is_rotor(result_.blades, in_the_image);
 }
 
 int Detector::seen_blade_bodies() const {

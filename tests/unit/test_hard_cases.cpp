@@ -245,8 +245,9 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
   // the tower a little below the nacelle, and no edge of it spans a fifth of the frame. The
   // UAV turned in SEARCH for all its 240 s until the shorter piece was taken where no longer
   // edge is (TowerParams::hidden_min_span_frac). The rotor is then found on about a third of
-  // the frames (their noise decides), enough to start the track; on two thirds since its
-  // three blades are judged as seen from the side (BladeParams::max_view_yaw_deg).
+  // the frames (their noise decides), enough to start the track. Its three blades judged as
+  // seen from the side (BladeParams::max_view_yaw_deg) found it on two thirds, but such a
+  // triple on one tower edge starts no track (structures: 15 -> 6 scenes with a hub): on 4.
   DetectorParams long_edges_only;
   long_edges_only.tower.hidden_min_span_frac = long_edges_only.tower.min_span_frac;
   int found = 0, found_off = 0, on_limb = 0, found_on_long_edges = 0;
@@ -277,7 +278,7 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
       "found on %d of 24 frames (%d off by over 5 px, the worst %.1f px; %d on the tower's "
       "limb); on long edges only %d\n",
       found, found_off, worst_px, on_limb, found_on_long_edges);
-  EXPECT_GE(on_limb, 4);
+  EXPECT_GE(on_limb, 3);
   EXPECT_EQ(found_off, 0);
   EXPECT_LE(found_on_long_edges, 1);  // a blade's edge, long enough, taken for the tower's
 }

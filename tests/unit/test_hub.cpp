@@ -543,3 +543,48 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
     EXPECT_LT(hub_error(kept, r.truth), 5.0) << "seed " << seed << " view " << index;
   }
 }
+
+TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
+  // Three blades 120 degrees apart only as seen from far off the axis (BladeParams::
+  // max_view_yaw_deg) are what lattice braces and roof edges crossing make too: 9 of the 15
+  // structure scenes of seeds 1-10 that showed a hub with that judgement alone. Without a track
+  // such a rotor needs the tower's two edges or its spinner as well.
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  DetectorParams lax;
+  lax.weak_rotor_needs_track = false;
+  BladeParams in_the_image;
+  in_the_image.max_view_yaw_deg = 0.0;
+  const SceneSpec braces = test::structures_view(1, 186, k);
+  const auto b = render(braces);
+  Detector detector(lax);
+  const Detection& lax_found = detector.detect(b.grey, braces.pose.roll_deg);
+  ASSERT_TRUE(lax_found.found && lax_found.blades.size() == 3 &&
+              !is_rotor(lax_found.blades, in_the_image))
+      << "the scene no longer shows the case";
+  detector.set_params(DetectorParams{});
+  const Detection& refused = detector.detect(b.grey, braces.pose.roll_deg);
+  EXPECT_FALSE(refused.found);
+
+  // Closed-loop flight 33, 60 m out and 53 degrees off the axis, one tower edge seen: not
+  // started on from scratch, kept by a track.
+  SceneSpec s = random_loop_flights(34)[33].scene;
+  s.pose.position = Eigen::Vector3d(59.691, 5.664, 81.452);
+  s.pose.heading_deg = 259.59;
+  s.pose.pitch_deg = s.pose.roll_deg = 0.0;
+  const auto r = render(s);
+  detector.set_params(lax);
+  const Detection& side = detector.detect(r.grey, 0.0);
+  ASSERT_TRUE(side.found && side.blades.size() == 3 && !is_rotor(side.blades, in_the_image))
+      << "the view no longer shows the case: " << to_string(side.failure);
+  EXPECT_LT(hub_error(side, r.truth), 5.0);
+  detector.set_params(DetectorParams{});
+  const Detection& scratch = detector.detect(r.grey, 0.0);
+  EXPECT_FALSE(scratch.found);
+  EXPECT_EQ(scratch.failure, DetectFailure::kTooWeakToStart);
+  SearchHint track;
+  track.hub = cv::Point2f(r.truth.hub_px.cast<float>().x() + 2.f, r.truth.hub_px.cast<float>().y());
+  track.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+  const Detection& kept = detector.detect(r.grey, 0.0, track);
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), 5.0);
+}

@@ -61,7 +61,9 @@ struct DetectorParams {
   // So does a rotor of two blades seen of which only one is a body, the hub fixed with the third
   // blade only expected: a guyed mast's wire and a power line's pair of conductors crossing over
   // a building's face (structure scene 1/197, translating); an axis within this of a blade's
-  // direction is that blade's.
+  // direction is that blade's. And so does a rotor of three blades 120 degrees apart only as
+  // seen from far off the axis (BladeParams::max_view_yaw_deg), unless the tower shows both
+  // edges: braces and roof edges crossing make such triples (9 of 15 structure scenes).
   double seen_blade_axis_deg = 12.0;
   // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
   // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
@@ -184,6 +186,7 @@ class Detector {
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   // Blades seen (not only expected) whose direction a solid axis follows.
   int seen_blade_bodies() const;
+  bool seen_in_the_image() const;
   // Does `tower` rise farther above the hub than a tower under a rotor can?
   bool tower_above_hub(const Tower& tower, double roll_deg) const;
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
