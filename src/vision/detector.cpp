@@ -244,19 +244,16 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   vote_blades(r.blades, bp, r.rejected_blades);
   // Two blades pass the vote whatever their angle, and many false ones can
   // out-vote the true: then the most complete consistent rotor is taken.
-  bool rotor = is_rotor(r.blades, bp) && r.blades.size() == 3;
-  if (!rotor) {
-    // A triple of all the groups seen from the side (their angles not 120 degrees apart in the
-    // image) is a more complete rotor than a pair the vote left.
-    const bool voted_pair = is_rotor(r.blades, bp);
-    rotor = best_rotor(groups_, bp, best_, rejected_best_) && (best_.size() == 3 || !voted_pair);
-    if (rotor) {
-      r.blades.swap(best_);
-      r.rejected_blades.swap(rejected_best_);
-    } else {
-      rotor = voted_pair;
-    }
+  // A triple of all the groups seen from the side (their angles not 120 degrees apart in the
+  // image) is a more complete rotor than a pair the vote left.
+  const bool voted = is_rotor(r.blades, bp);
+  bool rotor = voted && r.blades.size() == 3;
+  if (!rotor && best_rotor(groups_, bp, best_, rejected_best_) && (best_.size() == 3 || !voted)) {
+    r.blades.swap(best_);
+    r.rejected_blades.swap(rejected_best_);
+    rotor = true;
   }
+  rotor = rotor || voted;
   r.times.blades_ms += lap_ms(clock);
   if (!rotor) {
     r.failure = groups_.size() < static_cast<size_t>(params_.min_blades)

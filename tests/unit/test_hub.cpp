@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <utility>
@@ -28,6 +29,23 @@ Segment ray(cv::Point2f c, double deg, float r0, float r1, float offset = 0.f) {
   const cv::Point2f d(std::sin(a), -std::cos(a));
   const cv::Point2f n(-d.y, d.x);
   return {c + d * r0 + n * offset, c + d * r1 + n * offset};
+}
+
+// View `index` (from 0) of the accuracy views of `seed`.
+SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k) {
+  std::mt19937_64 rng(seed);
+  SceneSpec view;
+  for (int i = 0; i <= index; ++i)
+    view = random_view(rng, k);
+  return view;
+}
+
+// The hint of a track on the true rotor: its hub predicted 2 px off, its tower's width known.
+SearchHint track_on_truth(const test::Rendered& r) {
+  SearchHint track;
+  track.hub = cv::Point2f(r.truth.hub_px.cast<float>().x() + 2.f, r.truth.hub_px.cast<float>().y());
+  track.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+  return track;
 }
 
 Tower vertical_tower(float x) {
@@ -340,10 +358,7 @@ TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
 
   // A turbine seen so (view 65 of seed 78; seed 77's view 71 until its rotor, seen from the
   // side, was found whole): not started on, but kept by a track.
-  std::mt19937_64 rng(78);
-  SceneSpec view;
-  for (int i = 0; i <= 65; ++i)
-    view = random_view(rng, k);
+  const SceneSpec view = accuracy_view(78, 65, k);
   const auto r = render(view);
   detector.set_params(lax);
   const Detection& lax_found = detector.detect(r.grey, view.pose.roll_deg);
@@ -357,10 +372,7 @@ TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
     EXPECT_TRUE(!scratch.tower() || scratch.tower()->two_edges || scratch.blades.size() >= 3 ||
                 std::isfinite(scratch.spinner.radius_px));
   }
-  SearchHint track;
-  track.hub = cv::Point2f(r.truth.hub_px.cast<float>().x() + 2.f, r.truth.hub_px.cast<float>().y());
-  track.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
-  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track);
+  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
   ASSERT_TRUE(kept.found) << to_string(kept.failure);
   EXPECT_LT(hub_error(kept, r.truth), 5.0);
   // A track coasting over a missed frame has no predicted hub in the hint, but it is held.
@@ -510,10 +522,7 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
   // blade): not started on, but kept by a track.
   const std::pair<int, int> views[] = {{84, 115}, {91, 113}};
   for (const auto& [seed, index] : views) {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    SceneSpec view;
-    for (int i = 0; i <= index; ++i)
-      view = random_view(rng, k);
+    const SceneSpec view = accuracy_view(static_cast<std::uint64_t>(seed), index, k);
     const auto r = render(view);
     detector.set_params(lax);
     const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
@@ -581,10 +590,7 @@ TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
   const Detection& scratch = detector.detect(r.grey, 0.0);
   EXPECT_FALSE(scratch.found);
   EXPECT_EQ(scratch.failure, DetectFailure::kTooWeakToStart);
-  SearchHint track;
-  track.hub = cv::Point2f(r.truth.hub_px.cast<float>().x() + 2.f, r.truth.hub_px.cast<float>().y());
-  track.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
-  const Detection& kept = detector.detect(r.grey, 0.0, track);
+  const Detection& kept = detector.detect(r.grey, 0.0, track_on_truth(r));
   ASSERT_TRUE(kept.found) << to_string(kept.failure);
   EXPECT_LT(hub_error(kept, r.truth), 5.0);
 }

@@ -56,14 +56,15 @@ struct DetectorParams {
   // A track is started on more than keeps it. Two blades meeting on one vertical edge is what
   // a lattice pylon's cross-arms on a leg, or a guyed mast, look like (6 of the 14 structure
   // scenes of seeds 1-10 that showed a hub, against 10 of 265 turbines found from scratch):
-  // without a track such a rotor needs a third blade or its spinner's outline as well.
+  // without a track such a rotor needs a third blade or its spinner's outline as well. So does
+  // a rotor of three blades 120 degrees apart only as seen from far off the axis
+  // (BladeParams::max_view_yaw_deg) unless the tower shows both edges: braces and roof edges
+  // crossing make such triples (9 of 15 structure scenes).
   bool weak_rotor_needs_track = true;
   // So does a rotor of two blades seen of which only one is a body, the hub fixed with the third
   // blade only expected: a guyed mast's wire and a power line's pair of conductors crossing over
   // a building's face (structure scene 1/197, translating); an axis within this of a blade's
-  // direction is that blade's. And so does a rotor of three blades 120 degrees apart only as
-  // seen from far off the axis (BladeParams::max_view_yaw_deg), unless the tower shows both
-  // edges: braces and roof edges crossing make such triples (9 of 15 structure scenes).
+  // direction is that blade's.
   double seen_blade_axis_deg = 12.0;
   // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
   // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
@@ -186,6 +187,7 @@ class Detector {
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   // Blades seen (not only expected) whose direction a solid axis follows.
   int seen_blade_bodies() const;
+  // The blades found make a rotor in the image itself, not only as seen from the side.
   bool seen_in_the_image() const;
   // Does `tower` rise farther above the hub than a tower under a rotor can?
   bool tower_above_hub(const Tower& tower, double roll_deg) const;
