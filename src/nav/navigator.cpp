@@ -244,7 +244,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     hint.tower_width_ratio =
         static_cast<float>(near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : NAN);
   }
-  if (tracker_.measured()) {
+  if (tracker_.seen()) {
     const Eigen::Vector2d p = tracker_.predicted_position(time_s);
     hint.hub = cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
     if (!(range > 0.0) && detector_.last().found) hint.tower_width_px = detector_.last().scale_px;
@@ -289,7 +289,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
 
   NavFrame& f = frame_;
   f = NavFrame{};
-  f.detected = d.found;
+  // A find not yet confirmed by the next frame is not reported.
+  f.detected = d.found && tracker_.state() != TrackState::kTentative;
   f.fresh = fresh;
   f.track = tracker_.state();
   auto to_frame = [this](double x, double y) {
@@ -300,7 +301,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     f.hub = to_frame(tracker_.position().x(), tracker_.position().y());
     f.hub_covariance = tracker_.position_covariance() * (scale_.factor * scale_.factor);
   }
-  if (d.found) f.hub_measured = to_frame(d.hub.x, d.hub.y);
+  if (f.detected) f.hub_measured = to_frame(d.hub.x, d.hub.y);
   if (const Tower* tower = d.tower()) {
     f.tower_top = to_frame(tower->top.x, tower->top.y);
     f.tower_width_px = estimate_.range.width_at_top_px * scale_.factor;

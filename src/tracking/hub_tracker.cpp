@@ -11,6 +11,8 @@ const char* to_string(TrackState state) {
   switch (state) {
     case TrackState::kNone:
       return "none";
+    case TrackState::kTentative:
+      return "tentative";
     case TrackState::kTracking:
       return "tracking";
     case TrackState::kCoasting:
@@ -28,7 +30,7 @@ void HubTracker::reset() {
 }
 
 void HubTracker::move_by(const Eigen::Vector2d& offset) {
-  if (valid() && offset.allFinite()) x_.head<2>() += offset;
+  if ((valid() || state_ == TrackState::kTentative) && offset.allFinite()) x_.head<2>() += offset;
 }
 
 double HubTracker::position_sigma_px() const {
@@ -45,7 +47,9 @@ void HubTracker::start(double time_s, const Eigen::Vector2d& z, double sigma) {
   p_(2, 2) = p_(3, 3) = params_.initial_velocity_sigma * params_.initial_velocity_sigma;
   time_s_ = last_measurement_s_ = time_s;
   rejections_ = 0;
-  state_ = TrackState::kTracking;
+  detections_ = 1;
+  state_ =
+      detections_ >= params_.confirm_detections ? TrackState::kTracking : TrackState::kTentative;
 }
 
 void HubTracker::predict(double dt) {
@@ -94,16 +98,28 @@ TrackState HubTracker::update(double time_s, bool has_measurement, const Eigen::
       p_ = 0.5 * (p_ + p_.transpose());
       last_measurement_s_ = time_s;
       rejections_ = 0;
-      state_ = TrackState::kTracking;
+      ++detections_;
+      state_ = state_ != TrackState::kTentative || detections_ >= params_.confirm_detections
+                   ? TrackState::kTracking
+                   : TrackState::kTentative;
       return state_;
     }
     last_rejected_ = true;
+    // A find the next frame does not confirm was never a track; one elsewhere may start one.
+    if (state_ == TrackState::kTentative) {
+      start(time_s, z, sigma);
+      return state_;
+    }
     // Detections that keep landing elsewhere mean the target moved (or the
     // track was wrong): start over where they are.
     if (++rejections_ >= params_.max_rejections) {
       start(time_s, z, sigma);
       return state_;
     }
+  }
+  if (state_ == TrackState::kTentative) {
+    state_ = TrackState::kNone;
+    return state_;
   }
   state_ = position_sigma_px() > params_.lost_sigma_px ? TrackState::kLost : TrackState::kCoasting;
   return state_;

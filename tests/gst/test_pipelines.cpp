@@ -175,7 +175,10 @@ TEST(Pipelines, MetaSurvivesTeeQueueVideoconvertAndVideoscaleWithScaledCoordinat
     EXPECT_EQ(b[i].nav.width, 960);
     EXPECT_EQ(b[i].nav.height, 405);
     EXPECT_EQ(b[i].nav.task, a[i].nav.task);
-    EXPECT_EQ(b[i].nav.distance_m, a[i].nav.distance_m);  // metres do not scale
+    if (std::isnan(a[i].nav.distance_m))
+      EXPECT_TRUE(std::isnan(b[i].nav.distance_m));
+    else
+      EXPECT_EQ(b[i].nav.distance_m, a[i].nav.distance_m);  // metres do not scale
     EXPECT_NEAR(b[i].truth.hub_x, 2.0 * a[i].truth.hub_x, 1e-6);
     EXPECT_NEAR(b[i].truth.hub_y, 1.5 * a[i].truth.hub_y, 1e-6);
     if (!(a[i].nav.flags & GST_TURBINE_NAV_FLAG_TRACKING)) continue;

@@ -40,65 +40,51 @@ struct Harness {
   }
 };
 
-// The median of the finite values: NaN when there are none.
-double finite_median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 double hub_error(const GstTurbineNavMeta* m, const GroundTruth& t) {
   return std::hypot(m->hub_measured_x - t.hub_px.x(), m->hub_measured_y - t.hub_px.y());
 }
 
 }  // namespace
 
-// The element must report what the core finds on the same frames, in every format (the grey
-// image differs a little between RGB and YUV conversions), and the hub where it was drawn. A
-// frame's reading moves by a degree or so from frame to frame (the windowed and the whole-frame
-// searches alternate), so the medians over the frames are compared.
+// The element must report what the core finds on the grey image it gives the core, frame for
+// frame, in every format (RGB and YUV conversions differ a little), and the hub where it was drawn.
 TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
   const Rendered r = render(easy_view(45.0, 10.0, 20.0));
   constexpr int kFrames = 7;
-  Navigator core;
-  std::vector<double> distance, yaw, tower_width;
-  for (int i = 0; i < kFrames; ++i) {
-    const NavFrame& f =
-        core.process(r.grey, i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
-    distance.push_back(f.distance_m);
-    yaw.push_back(f.yaw_deg);
-    tower_width.push_back(f.tower_width_px);
-  }
-  const double expected_distance = finite_median(distance), expected_yaw = finite_median(yaw),
-               expected_width = finite_median(tower_width);
-  ASSERT_TRUE(std::isfinite(expected_distance));
-  ASSERT_TRUE(std::isfinite(expected_yaw));
-  ASSERT_TRUE(std::isfinite(expected_width));
+  // Both NaN, or equal.
+  auto same = [](double element, double core) {
+    return std::isnan(core) ? std::isnan(element) : element == core;
+  };
   for (GstVideoFormat format : kFormats) {
     SCOPED_TRACE(gst_video_format_to_string(format));
     Harness harness(caps_string(format, r.bgr.cols, r.bgr.rows));
     g_object_set(harness.element(), "pitch", r.spec.pose.pitch_deg, nullptr);
+    Navigator core;
     GstTurbineNavMeta* m = nullptr;
     GstBuffer* out = nullptr;
-    distance.clear(), yaw.clear(), tower_width.clear();
+    int ranged = 0;
     for (int i = 0; i < kFrames; ++i) {
       if (out) gst_buffer_unref(out);
-      out = harness.run(r.bgr, format, i * kFrame);
+      GstBuffer* in = buffer_from_bgr(r.bgr, format, i * kFrame);
+      const NavFrame& f = core.process(grey_the_core_sees(in, format, r.bgr.cols, r.bgr.rows),
+                                       i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
+      ASSERT_EQ(gst_harness_push(harness.h, in), GST_FLOW_OK);
+      out = gst_harness_pull(harness.h);
       m = gst_buffer_get_turbine_nav_meta(out);
       ASSERT_NE(m, nullptr);
       EXPECT_EQ(m->frame, static_cast<guint64>(i));
-      distance.push_back(m->distance_m);
-      yaw.push_back(m->yaw_deg);
-      tower_width.push_back(m->tower_width_px);
+      EXPECT_EQ((m->flags & GST_TURBINE_NAV_FLAG_DETECTED) != 0, f.detected) << i;
+      EXPECT_TRUE(same(m->distance_m, f.distance_m))
+          << i << ": " << m->distance_m << " for " << f.distance_m;
+      EXPECT_TRUE(same(m->yaw_deg, f.yaw_deg)) << i << ": " << m->yaw_deg << " for " << f.yaw_deg;
+      EXPECT_TRUE(same(m->tower_width_px, f.tower_width_px)) << i;
+      ranged += std::isfinite(m->distance_m) && std::isfinite(m->yaw_deg);
     }
+    EXPECT_GE(ranged, kFrames / 2);
     EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED);
     EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_TRACKING);
     EXPECT_EQ(m->width, r.bgr.cols);
     EXPECT_LT(hub_error(m, r.truth), 2.0);
-    EXPECT_NEAR(finite_median(distance), expected_distance, 0.02 * expected_distance);
-    EXPECT_NEAR(finite_median(yaw), expected_yaw, 1.0);
-    EXPECT_NEAR(finite_median(tower_width), expected_width, 0.02 * expected_width);
     EXPECT_GE(m->n_blades, 2u);
     EXPECT_TRUE(std::isfinite(m->proc_ms));
     GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, 0);
@@ -230,7 +216,8 @@ TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
     }
     return found;
   };
-  EXPECT_EQ(detected(true), 5);
+  // Every frame but the first, whose find only the second confirms.
+  EXPECT_EQ(detected(true), 4);
   EXPECT_EQ(detected(false), 0);
 }
 
@@ -249,12 +236,13 @@ TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFix
     gst_buffer_unref(out);
     return found;
   };
-  EXPECT_TRUE(tower_found(0));
+  EXPECT_FALSE(tower_found(0));  // a find the next frame confirms
+  EXPECT_TRUE(tower_found(kFrame));
   // The vehicle rolled -15 on a fixed mount of +15: level camera, wrong for this frame.
   gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0, NAN));
-  EXPECT_FALSE(tower_found(kFrame));
+  EXPECT_FALSE(tower_found(2 * kFrame));
   g_object_set(harness.element(), "gimbal", TRUE, nullptr);
-  EXPECT_TRUE(tower_found(2 * kFrame));
+  EXPECT_TRUE(tower_found(3 * kFrame));
 }
 
 // The gyro's yaw rate in the attitude event reaches the track, on a gimbal too (it levels
@@ -358,6 +346,11 @@ TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
   GstBuffer* out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 5 * kFrame);
   const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
   EXPECT_EQ(m->width, 960);
+  // Nothing to steer by until the next frame confirms the new track.
+  EXPECT_FALSE(m->flags & GST_TURBINE_NAV_FLAG_TRACKING);
+  gst_buffer_unref(out);
+  out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 6 * kFrame);
+  m = gst_buffer_get_turbine_nav_meta(out);
   // A fresh track at the new hub, not the old one's prediction dragged by a rejected jump
   // (the old hub is 240 px away). 960x540 is searched at half size: 2 px there is 4 here.
   EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_FRESH);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "turbinenav/video/grey_view.hpp"
 #include "turbinenav/video/write_frame.hpp"
 #include "video_format.hpp"
 
@@ -50,6 +51,22 @@ GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTi
   GST_BUFFER_PTS(buf) = pts;
   GST_BUFFER_DURATION(buf) = duration;
   return buf;
+}
+
+cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height) {
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, format, width, height);
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &info, buffer, GST_MAP_READ))
+    throw std::invalid_argument("buffer does not hold such a frame");
+  cv::Mat scratch;
+  const cv::Mat grey =
+      grey_view(core_format(format), width, height,
+                static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0)),
+                GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0), scratch, GST_VIDEO_INFO_IS_YUV(&info))
+          .clone();
+  gst_video_frame_unmap(&frame);
+  return grey;
 }
 
 std::string buffer_bytes(GstBuffer* buffer) {

@@ -18,6 +18,10 @@ std::string caps_string(GstVideoFormat format, int width, int height, int fps = 
 GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTime pts,
                            GstClockTime duration = GST_SECOND / 10);
 
+// The grey image turbinenav's core is given for `buffer` of `format` (default strides and,
+// for YUV, caps without colorimetry: limited range, stretched to 0-255), a copy.
+cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height);
+
 // The buffer's bytes, for before/after comparisons.
 std::string buffer_bytes(GstBuffer* buffer);
 

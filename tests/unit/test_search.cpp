@@ -107,7 +107,9 @@ TEST(Search, LargeFramesAreSearchedDownscaledAndReportedInTheirOwnPixels) {
   NavigatorParams p;
   p.turbine = spec.turbine.data_sheet();
   Navigator navigator(p);
-  const NavFrame& f = navigator.process(r.grey, 0.0, 0.0, 0.0, spec.intrinsics);
+  // A find is reported once the next frame confirms it.
+  EXPECT_FALSE(navigator.process(r.grey, 0.0, 0.0, 0.0, spec.intrinsics).detected);
+  const NavFrame& f = navigator.process(r.grey, 1 / 30.0, 0.0, 0.0, spec.intrinsics);
   EXPECT_EQ(navigator.work_scale().factor, 3);
   ASSERT_TRUE(f.detected);
   EXPECT_LT((f.hub_measured - r.truth.hub_px).norm(), 3.0);
@@ -116,7 +118,8 @@ TEST(Search, LargeFramesAreSearchedDownscaledAndReportedInTheirOwnPixels) {
   small.intrinsics = Intrinsics::from_hfov(640, 360, 60.0);
   const auto s = render(small);
   Navigator direct(p);
-  const NavFrame& g = direct.process(s.grey, 0.0, 0.0, 0.0, small.intrinsics);
+  direct.process(s.grey, 0.0, 0.0, 0.0, small.intrinsics);
+  const NavFrame& g = direct.process(s.grey, 1 / 30.0, 0.0, 0.0, small.intrinsics);
   EXPECT_EQ(direct.work_scale().factor, 1);
   ASSERT_TRUE(std::isfinite(g.distance_m));
   EXPECT_NEAR(f.distance_m, g.distance_m, 0.03 * g.distance_m);

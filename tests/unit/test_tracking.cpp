@@ -30,7 +30,8 @@ TEST(HubTracker, ConvergesOnAMovingHub) {
   for (int i = 0; i <= 90; ++i) {
     const double t = i / 30.0;
     const Eigen::Vector2d z = drift.at(t) + Eigen::Vector2d(noise(rng), noise(rng));
-    EXPECT_EQ(tracker.update(t, true, z, 1.5), TrackState::kTracking);
+    EXPECT_EQ(tracker.update(t, true, z, 1.5),
+              i == 0 ? TrackState::kTentative : TrackState::kTracking);
   }
   EXPECT_LT((tracker.position() - drift.at(3.0)).norm(), 1.2);
   EXPECT_LT((tracker.velocity() - drift.velocity).norm(), 6.0);
@@ -59,9 +60,38 @@ TEST(HubTracker, CoastsOnPredictionThenLosesTheTrack) {
   ASSERT_GT(lost_at, 2.0);
   EXPECT_LT(lost_at, 5.0);
   EXPECT_FALSE(tracker.valid());
-  // The next detection starts a new track.
-  EXPECT_EQ(tracker.update(lost_at + 0.1, true, {200.0, 100.0}, 1.0), TrackState::kTracking);
+  // The next detection starts a new track, which the one after confirms.
+  EXPECT_EQ(tracker.update(lost_at + 0.1, true, {200.0, 100.0}, 1.0), TrackState::kTentative);
   EXPECT_NEAR(tracker.position().x(), 200.0, 1e-9);
+  EXPECT_EQ(tracker.update(lost_at + 0.2, true, {201.0, 100.0}, 1.0), TrackState::kTracking);
+}
+
+TEST(HubTracker, AFindIsATrackOnlyOnceTheNextFrameConfirmsIt) {
+  HubTracker tracker;
+  EXPECT_EQ(tracker.update(0.0, true, {100.0, 100.0}, 1.0), TrackState::kTentative);
+  // Where to look next, but nothing to steer by or to report.
+  EXPECT_TRUE(tracker.seen());
+  EXPECT_FALSE(tracker.valid());
+  EXPECT_FALSE(tracker.measured());
+  // Not found again on the next frame: it was never a track.
+  EXPECT_EQ(tracker.update(1 / 30.0, false, {}, 1.0), TrackState::kNone);
+  EXPECT_FALSE(tracker.seen());
+  // A find elsewhere on the next frame starts over there.
+  tracker.update(2 / 30.0, true, {100.0, 100.0}, 1.0);
+  EXPECT_EQ(tracker.update(3 / 30.0, true, {300.0, 50.0}, 1.0), TrackState::kTentative);
+  EXPECT_TRUE(tracker.last_rejected());
+  EXPECT_NEAR(tracker.position().x(), 300.0, 1e-9);
+  // One within the gate confirms it.
+  EXPECT_EQ(tracker.update(4 / 30.0, true, {302.0, 51.0}, 1.0), TrackState::kTracking);
+  EXPECT_TRUE(tracker.valid());
+  EXPECT_TRUE(tracker.measured());
+  // Once confirmed a missed frame coasts.
+  EXPECT_EQ(tracker.update(5 / 30.0, false, {}, 1.0), TrackState::kCoasting);
+  // Asking for one detection makes every find a track at once.
+  HubTrackerParams at_once;
+  at_once.confirm_detections = 1;
+  HubTracker eager(at_once);
+  EXPECT_EQ(eager.update(0.0, true, {100.0, 100.0}, 1.0), TrackState::kTracking);
 }
 
 TEST(HubTracker, LossTimeFollowsTimestampsNotFrameCounts) {

@@ -18,9 +18,13 @@ struct HubTrackerParams {
   double lost_sigma_px = 30.0;  // track lost when the position sigma (worst axis) passes this
   double max_gap_s = 2.0;       // a longer gap between frames starts over
   int max_rejections = 5;       // consecutive rejected detections that restart the track there
+  // Detections in a row, each within the gate of the last, before a new track is one: a single
+  // frame's find is only tentative (a lattice mast's crossing seen once), and is dropped on the
+  // first frame that does not confirm it.
+  int confirm_detections = 2;
 };
 
-enum class TrackState { kNone, kTracking, kCoasting, kLost };
+enum class TrackState { kNone, kTentative, kTracking, kCoasting, kLost };
 const char* to_string(TrackState state);
 
 class HubTracker {
@@ -40,10 +44,12 @@ class HubTracker {
   void move_by(const Eigen::Vector2d& offset);
 
   TrackState state() const { return state_; }
-  // A track to steer by: tracking or coasting, not lost.
+  // A track to steer by: confirmed, tracking or coasting, not lost.
   bool valid() const { return state_ == TrackState::kTracking || state_ == TrackState::kCoasting; }
   // This frame's detection was fused (fresh vision).
   bool measured() const { return state_ == TrackState::kTracking; }
+  // This frame's detection was taken, by a track confirmed or still tentative: where to look next.
+  bool seen() const { return measured() || state_ == TrackState::kTentative; }
   bool last_rejected() const { return last_rejected_; }
 
   Eigen::Vector2d position() const { return x_.head<2>(); }
@@ -67,6 +73,7 @@ class HubTracker {
   double time_s_ = 0.0;
   double last_measurement_s_ = 0.0;
   int rejections_ = 0;
+  int detections_ = 0;  // taken since the track started
   bool last_rejected_ = false;
 };
 
