@@ -315,8 +315,8 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   if (params_.weak_rotor_needs_track && !tracked && !std::isfinite(r.spinner.radius_px) &&
       ((r.tower_index >= 0 && !tower.two_edges && r.blades.size() < 3) ||
        (r.blades.size() == 2 && seen_blade_bodies() < 2) ||
-       (r.blades.size() == 3 && !(r.tower_index >= 0 && tower.two_edges) &&
-        !seen_in_the_image()))) {
+       (r.blades.size() == 3 && !(r.tower_index >= 0 && tower.two_edges) && !seen_in_the_image()) ||
+       a_bar_crosses_the_hub(roll_deg))) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
     return false;
@@ -328,6 +328,26 @@ bool Detector::seen_in_the_image() const {
   BladeParams in_the_image = params_.blades;
   in_the_image.max_view_yaw_deg = 0.0;
   return is_rotor(result_.blades, in_the_image);
+}
+
+bool Detector::a_bar_crosses_the_hub(double roll_deg) const {
+  const Detection& r = result_;
+  const double down = wrap_deg(180.0 - roll_deg);
+  for (const BladeAxis& a : r.axes) {
+    const double beyond = wrap_deg(axis_angle_deg(a) + 180.0);
+    if (!a.solid || angle_between_deg(beyond, down) < params_.axes_tower_clearance_deg) continue;
+    BladeAxis far;
+    if (!fit_blade_axis(edge_detector_.smoothed(), cv::Point2d(r.hub), beyond, r.scale_px,
+                        params_.axes, far) ||
+        !far.solid)
+      continue;
+    const double ratio = far.chord_px / a.chord_px;
+    if (angle_between_deg(axis_angle_deg(far), beyond) <= params_.bar_max_turn_deg &&
+        ratio <= params_.bar_max_chord_ratio && ratio * params_.bar_max_chord_ratio >= 1.0 &&
+        2 * far.stations > params_.axes.stations && 5 * far.stations >= 4 * a.stations)
+      return true;
+  }
+  return false;
 }
 
 int Detector::seen_blade_bodies() const {

@@ -65,11 +65,12 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
 }
 
 // Buildings, guyed masts and lattice pylons: verticals to the ground and lines
-// converging above them. Issue 7 wants no hub here at all; the rotor checks (a
+// converging above them. Issue 7 wants no hub here at all. The rotor checks (a
 // blade within 80 degrees of up, two blades seen as solid bodies whose axes
-// cross at the hub, their chords alike, no tower rising far above the hub) remove
-// nearly all.
-TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
+// cross at the hub, their chords alike, no tower rising far above the hub, no
+// blade body going on through it) and a track's confirmation by the next frame
+// remove all of this seed's.
+TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(5);
   Tally t;
@@ -91,15 +92,10 @@ TEST(BadInput, StructuresFullOfStraightLinesRarelyLookLikeATurbine) {
       "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
       "%d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  // 1 of 200 scenes and 0 of 1000 frames today: with polygons drawn by their pixel centres a
-  // distant mast's legs read as a tower here, and a pair leaning off the vertical is refused
-  // (0 and 0 before, since a tower may not rise far above the hub; 1 and 0 before that; 7 and
-  // 0 before the body and chord tests, 33 and 72 before two blade bodies were required, 39 and
-  // 143 before session 4). On seeds 1-10: 7 scenes, and one (seed 9, view 130: a building's
-  // dark strip behind a lattice mast) translating on 4 frames (session 28; seed 1's view 197
-  // translated too until a track needed two seen blades as bodies to start). Issue 7 wants
-  // none: these only tighten.
-  EXPECT_LE(scenes_with_hub, 1);
+  // 0 of 200 scenes since session 30 (view 17, a pylon's cross-arm through a crossing: 1 before;
+  // 7 before the body and chord tests, 33 scenes and 72 translations before two blade bodies
+  // were required). Over seeds 1-10 (2000 scenes) 1 still shows a hub, none translates.
+  EXPECT_EQ(scenes_with_hub, 0);
   EXPECT_EQ(t.translations, 0);
 }
 

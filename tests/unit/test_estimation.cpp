@@ -546,11 +546,15 @@ TEST(Estimation, APairLeaningOffTheVerticalIsNoTower) {
   // Looking down 6 deg, a world vertical there leans just so in the image: a tower.
   e = estimate_frame(d, grey, 0.0, -6.0, k, turbine);
   EXPECT_TRUE(e.range.ok()) << e.range.reason;
-  // And in the rendered structures scene the mast is refused, so no move is made on it.
+  // And in the rendered structures scene the mast is refused, so no move is made on it. (A
+  // cross-arm passes through the crossing taken for its hub, so no track starts there either:
+  // here it is looked at as if one were held.)
   const SceneSpec view = test::structures_view(5, 17, k);
   const auto r = render(view);
   Detector detector;
-  const Detection& mast = detector.detect(r.grey, view.pose.roll_deg);
+  SearchHint held;
+  held.track = true;
+  const Detection& mast = detector.detect(r.grey, view.pose.roll_deg, held);
   ASSERT_TRUE(mast.found && mast.tower()) << "the scene no longer shows the case";
   e = estimate_frame(mast, detector.edge_detector().smoothed(), view.pose.roll_deg,
                      view.pose.pitch_deg, k, turbine);

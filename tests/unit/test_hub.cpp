@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rendered.hpp"
+#include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/sim/closed_loop.hpp"
 #include "turbinenav/vision/blade_axis.hpp"
@@ -551,6 +552,44 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
                             << to_string(kept.failure);
     EXPECT_LT(hub_error(kept, r.truth), 5.0) << "seed " << seed << " view " << index;
   }
+}
+
+TEST(Hub, ATrackIsNotStartedWhereABladesBodyGoesOnThroughTheHub) {
+  // Structures seed 5, view 17: a lattice pylon's cross-arm and two braces meet where its legs,
+  // far off, make a tower. The cross-arm goes on beyond the crossing as wide as before; a
+  // blade ends at its hub.
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  DetectorParams no_bar;
+  no_bar.bar_max_turn_deg = -1.0;  // no body beyond the hub is ever the same bar
+  const SceneSpec pylon = test::structures_view(5, 17, k);
+  const auto p = render(pylon);
+  Detector detector(no_bar);
+  ASSERT_TRUE(detector.detect(p.grey, pylon.pose.roll_deg).found)
+      << "the scene no longer shows the case";
+  detector.set_params(DetectorParams{});
+  const Detection& refused = detector.detect(p.grey, pylon.pose.roll_deg);
+  EXPECT_FALSE(refused.found);
+  EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
+  // Over the navigator's frames, that is no hub at all.
+  Navigator navigator;
+  for (int f = 0; f < 10; ++f)
+    EXPECT_FALSE(
+        navigator.process(p.grey, f / 30.0, pylon.pose.roll_deg, pylon.pose.pitch_deg, k).detected)
+        << f;
+
+  // A turbine with a level blade the nacelle continues, seen from the side (accuracy view 86 of
+  // seed 3, the one among 738 found from scratch over seeds 1-5): not started on, kept by a track.
+  const SceneSpec view = accuracy_view(3, 86, k);
+  const auto r = render(view);
+  detector.set_params(no_bar);
+  const Detection& no_bar_found = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(no_bar_found.found) << "the view no longer shows the case";
+  EXPECT_LT(hub_error(no_bar_found, r.truth), 3.0);
+  detector.set_params(DetectorParams{});
+  EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
+  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), 3.0);
 }
 
 TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {

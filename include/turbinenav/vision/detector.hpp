@@ -66,6 +66,15 @@ struct DetectorParams {
   // a building's face (structure scene 1/197, translating); an axis within this of a blade's
   // direction is that blade's.
   double seen_blade_axis_deg = 12.0;
+  // And so does a rotor one of whose blade bodies goes on straight beyond the hub, as wide and
+  // as plain: a blade ends at its hub, a lattice pylon's cross-arm or brace passes through the
+  // crossing taken for one (structure scene 5/17). Beyond an upward blade is the tower; beyond a
+  // level one, seen from the side, may be the nacelle, hence only for a start (1 in 740 turbines
+  // found from scratch). The far body is fitted as a blade's axis is; it is the same bar when
+  // within this of straight on, its chord within this ratio either way, and fitted on most
+  // stations and on 4 of 5 of as many as the blade.
+  double bar_max_turn_deg = 5.0;
+  double bar_max_chord_ratio = 1.4;
   // A tower ends under its nacelle, about level with the hub: its edges rise no more than a
   // nacelle's height (in tower widths) above the hub unless a blade pointing up (within the
   // angle below) continues them. A building's corner or a pylon's leg going on far above
@@ -189,6 +198,8 @@ class Detector {
   int seen_blade_bodies() const;
   // The blades found make a rotor in the image itself, not only as seen from the side.
   bool seen_in_the_image() const;
+  // A solid blade axis goes on beyond the hub as the same body (DetectorParams::bar_max_turn_deg).
+  bool a_bar_crosses_the_hub(double roll_deg) const;
   // Does `tower` rise farther above the hub than a tower under a rotor can?
   bool tower_above_hub(const Tower& tower, double roll_deg) const;
   DetectFailure judge_blade_bodies(const std::vector<BladeAxis>& axes, double scale_px) const;
