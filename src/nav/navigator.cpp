@@ -289,8 +289,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
 
   NavFrame& f = frame_;
   f = NavFrame{};
-  // A find not yet confirmed by the next frame is not reported.
-  f.detected = d.found && tracker_.state() != TrackState::kTentative;
+  // This frame's find, confirmed by a track or not (a new one is only tentative: f.track).
+  f.detected = d.found;
   f.fresh = fresh;
   f.track = tracker_.state();
   auto to_frame = [this](double x, double y) {
@@ -301,7 +301,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     f.hub = to_frame(tracker_.position().x(), tracker_.position().y());
     f.hub_covariance = tracker_.position_covariance() * (scale_.factor * scale_.factor);
   }
-  if (f.detected) f.hub_measured = to_frame(d.hub.x, d.hub.y);
+  if (d.found) f.hub_measured = to_frame(d.hub.x, d.hub.y);
   if (const Tower* tower = d.tower()) {
     f.tower_top = to_frame(tower->top.x, tower->top.y);
     f.tower_width_px = estimate_.range.width_at_top_px * scale_.factor;

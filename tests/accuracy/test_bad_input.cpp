@@ -68,8 +68,7 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
 // converging above them. Issue 7 wants no hub here at all. The rotor checks (a
 // blade within 80 degrees of up, two blades seen as solid bodies whose axes
 // cross at the hub, their chords alike, no tower rising far above the hub, no
-// blade body going on through it) and a track's confirmation by the next frame
-// remove all of this seed's.
+// blade body going on through it) remove all of this seed's.
 TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   std::mt19937_64 rng(5);
@@ -94,7 +93,8 @@ TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
   // 0 of 200 scenes since session 30 (view 17, a pylon's cross-arm through a crossing: 1 before;
   // 7 before the body and chord tests, 33 scenes and 72 translations before two blade bodies
-  // were required). Over seeds 1-10 (2000 scenes) 1 still shows a hub, none translates.
+  // were required). Over seeds 1-10 (2000 scenes) 5 still show a hub, none translates, and
+  // only one starts a track: the other finds are not confirmed by the next frame.
   EXPECT_EQ(scenes_with_hub, 0);
   EXPECT_EQ(t.translations, 0);
 }

@@ -216,8 +216,7 @@ TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
     }
     return found;
   };
-  // Every frame but the first, whose find only the second confirms.
-  EXPECT_EQ(detected(true), 4);
+  EXPECT_EQ(detected(true), 5);
   EXPECT_EQ(detected(false), 0);
 }
 
@@ -236,13 +235,12 @@ TEST(TurbineNavElement, GimbalIgnoresTheVehicleAttitudeAndRollPropertyServesAFix
     gst_buffer_unref(out);
     return found;
   };
-  EXPECT_FALSE(tower_found(0));  // a find the next frame confirms
-  EXPECT_TRUE(tower_found(kFrame));
+  EXPECT_TRUE(tower_found(0));
   // The vehicle rolled -15 on a fixed mount of +15: level camera, wrong for this frame.
   gst_harness_push_upstream_event(harness.h, gst_turbine_nav_attitude_event_new(-15.0, 0.0, NAN));
-  EXPECT_FALSE(tower_found(2 * kFrame));
+  EXPECT_FALSE(tower_found(kFrame));
   g_object_set(harness.element(), "gimbal", TRUE, nullptr);
-  EXPECT_TRUE(tower_found(3 * kFrame));
+  EXPECT_TRUE(tower_found(2 * kFrame));
 }
 
 // The gyro's yaw rate in the attitude event reaches the track, on a gimbal too (it levels
@@ -346,7 +344,8 @@ TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
   GstBuffer* out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 5 * kFrame);
   const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
   EXPECT_EQ(m->width, 960);
-  // Nothing to steer by until the next frame confirms the new track.
+  // Found there, but nothing to steer by until the next frame confirms the new track.
+  EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED);
   EXPECT_FALSE(m->flags & GST_TURBINE_NAV_FLAG_TRACKING);
   gst_buffer_unref(out);
   out = harness.run(big.bgr, GST_VIDEO_FORMAT_I420, 6 * kFrame);

@@ -107,8 +107,8 @@ TEST(Search, LargeFramesAreSearchedDownscaledAndReportedInTheirOwnPixels) {
   NavigatorParams p;
   p.turbine = spec.turbine.data_sheet();
   Navigator navigator(p);
-  // A find is reported once the next frame confirms it.
-  EXPECT_FALSE(navigator.process(r.grey, 0.0, 0.0, 0.0, spec.intrinsics).detected);
+  // The second frame confirms the track, and ranges the tower.
+  EXPECT_TRUE(navigator.process(r.grey, 0.0, 0.0, 0.0, spec.intrinsics).detected);
   const NavFrame& f = navigator.process(r.grey, 1 / 30.0, 0.0, 0.0, spec.intrinsics);
   EXPECT_EQ(navigator.work_scale().factor, 3);
   ASSERT_TRUE(f.detected);
