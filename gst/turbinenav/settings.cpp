@@ -128,6 +128,10 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      "The hub is aimed at aim-y again once a range within this factor of the desired distance "
      "is measured",
      1.0, 10.0, FIELD(double, nav.guidance.centre_aim_within)},
+    {"aim-room",
+     "The raised aim (low-aim-y) keeps the hub at least this many tower widths (at the range "
+     "known) below the frame's top, where the blade pointing up is measured",
+     0.0, 50.0, FIELD(double, nav.guidance.aim_room_widths)},
     {"peek-speed",
      "T2 with the yaw never measured on a measured range: sideways speed to see the tower past "
      "the blade in front of it (m/s); 0 holds",
@@ -164,6 +168,10 @@ const FieldSpec<ElementSettings, int> kInts[] = {
      FIELD(int, nav.detector.max_tower_candidates)},
     {"track-max-rejections", "Consecutive rejected detections that restart the track there", 1,
      1000, FIELD(int, nav.tracker.max_rejections)},
+    {"track-confirm",
+     "Detections in a row, each within the gate of the last, before a new track is steered by "
+     "(1: at once)",
+     1, 100, FIELD(int, nav.tracker.confirm_detections)},
 };
 
 const FieldSpec<ElementSettings, bool> kBools[] = {

@@ -357,6 +357,25 @@ TEST(TurbineNavElement, ResolutionChangeMidStreamStartsTheTrackOver) {
   gst_buffer_unref(out);
 }
 
+// A find is reported on its frame, but is a track to steer by only once track-confirm finds in
+// a row agree.
+TEST(TurbineNavElement, TrackConfirmSetsHowManyFindsMakeATrack) {
+  const Rendered r = render(easy_view(45.0, 10.0, 20.0));
+  for (int confirm : {1, 2, 3}) {
+    SCOPED_TRACE(confirm);
+    Harness harness(caps_string(GST_VIDEO_FORMAT_GRAY8, r.bgr.cols, r.bgr.rows));
+    g_object_set(harness.element(), "track-confirm", confirm, nullptr);
+    for (int i = 0; i < 4; ++i) {
+      GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
+      const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+      EXPECT_TRUE(m->flags & GST_TURBINE_NAV_FLAG_DETECTED) << i;
+      EXPECT_EQ((m->flags & GST_TURBINE_NAV_FLAG_TRACKING) != 0, i + 1 >= confirm) << i;
+      EXPECT_EQ(std::isfinite(m->hub_x), i + 1 >= confirm) << i;
+      gst_buffer_unref(out);
+    }
+  }
+}
+
 TEST(TurbineNavElement, TinyAndOddFramesPassWithAMetaAndNoDetection) {
   for (const cv::Size size :
        {cv::Size(1, 1), cv::Size(2, 2), cv::Size(7, 3), cv::Size(3, 7), cv::Size(23, 23),
