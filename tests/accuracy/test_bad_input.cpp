@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <random>
@@ -71,30 +72,34 @@ TEST(BadInput, BlankNoiseSkyAndGroundNeverGiveAHubOrAMove) {
 // blade body going on through it) remove all of this seed's.
 TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
-  std::mt19937_64 rng(5);
   Tally t;
-  int scenes_with_hub = 0;
-  const int scenes = views_to_run(200);
-  for (int i = 0; i < scenes; ++i) {
-    const SceneSpec s = random_structures_view(rng, k);
-    const auto r = render(s);
-    Navigator navigator;
-    bool hub = false;
-    for (int f = 0; f < 5; ++f) {
-      const NavFrame& n = navigator.process(r.grey, f / 30.0, s.pose.roll_deg, s.pose.pitch_deg, k);
-      t.add(n);
-      hub |= n.detected;
+  int scenes = 0, scenes_with_hub = 0;
+  const int per_seed = views_to_run(200);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < per_seed; ++i, ++scenes) {
+      const SceneSpec s = random_structures_view(rng, k);
+      const auto r = render(s);
+      Navigator navigator;
+      bool hub = false;
+      for (int f = 0; f < 5; ++f) {
+        const NavFrame& n =
+            navigator.process(r.grey, f / 30.0, s.pose.roll_deg, s.pose.pitch_deg, k);
+        t.add(n);
+        hub |= n.detected;
+      }
+      scenes_with_hub += hub;
     }
-    scenes_with_hub += hub;
   }
   std::printf(
-      "structures: %d frames of %d scenes: hub reported on %d frames (%d scenes), translation on "
-      "%d\n",
+      "structures, seeds 1-5: %d frames of %d scenes: hub reported on %d frames (%d scenes), "
+      "translation on %d\n",
       t.frames, scenes, t.hubs, scenes_with_hub, t.translations);
-  // 0 of 200 scenes since session 30 (view 17, a pylon's cross-arm through a crossing: 1 before;
-  // 7 before the body and chord tests, 33 scenes and 72 translations before two blade bodies
-  // were required). Over seeds 1-10 (2000 scenes) 5 still show a hub, none translates, and
-  // only one starts a track: the other finds are not confirmed by the next frame.
+  // 0 of these 1000 scenes since session 30 (seed 5's view 17, a pylon's cross-arm through a
+  // crossing, was the last; seed 5 alone: 7 scenes before the body and chord tests, 33 scenes
+  // and 72 translations before two blade bodies were required). Seeds 6-10 still show a hub on
+  // 5 of their 1000 scenes, none translating, and only one starts a track: the other finds are
+  // not confirmed by the next frame.
   EXPECT_EQ(scenes_with_hub, 0);
   EXPECT_EQ(t.translations, 0);
 }
