@@ -49,6 +49,21 @@ SearchHint track_on_truth(const test::Rendered& r) {
   return track;
 }
 
+// Structures view `index` of `seed` is found with the detector's rules but one (`without`) and
+// refused by all of them as too weak to start a track.
+void expect_only_that_rule_refuses(std::uint64_t seed, int index, const DetectorParams& without) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const SceneSpec view = test::structures_view(seed, index, k);
+  const auto r = render(view);
+  Detector detector(without);
+  ASSERT_TRUE(detector.detect(r.grey, view.pose.roll_deg).found)
+      << "structures view " << seed << "/" << index << " no longer shows the case";
+  detector.set_params(DetectorParams{});
+  const Detection& refused = detector.detect(r.grey, view.pose.roll_deg);
+  EXPECT_FALSE(refused.found);
+  EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
+}
+
 Tower vertical_tower(float x) {
   Tower t;
   t.left = {{x - 5.f, 120.f}, {x - 5.f, 269.f}};
@@ -347,15 +362,8 @@ TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
   lax.weak_rotor_needs_track = false;
   // Structures seed 1, view 99: a lattice pylon's leg as a tower's one edge, two of its
   // cross-arm braces as blades.
-  const SceneSpec pylon = test::structures_view(1, 99, k);
-  const auto p = render(pylon);
-  Detector detector(lax);
-  ASSERT_TRUE(detector.detect(p.grey, pylon.pose.roll_deg).found)
-      << "the scene no longer shows the case";
-  detector.set_params(DetectorParams{});
-  const Detection& refused = detector.detect(p.grey, pylon.pose.roll_deg);
-  EXPECT_FALSE(refused.found);
-  EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
+  expect_only_that_rule_refuses(1, 99, lax);
+  Detector detector;
 
   // A turbine seen so (view 65 of seed 78; seed 77's view 71 until its rotor, seen from the
   // side, was found whole): not started on, but kept by a track.
@@ -561,16 +569,10 @@ TEST(Hub, ATrackIsNotStartedWhereABladesBodyGoesOnThroughTheHub) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   DetectorParams no_bar;
   no_bar.bar_max_turn_deg = -1.0;  // no body beyond the hub is ever the same bar
+  expect_only_that_rule_refuses(5, 17, no_bar);
+  // Over the navigator's frames, that is no hub at all.
   const SceneSpec pylon = test::structures_view(5, 17, k);
   const auto p = render(pylon);
-  Detector detector(no_bar);
-  ASSERT_TRUE(detector.detect(p.grey, pylon.pose.roll_deg).found)
-      << "the scene no longer shows the case";
-  detector.set_params(DetectorParams{});
-  const Detection& refused = detector.detect(p.grey, pylon.pose.roll_deg);
-  EXPECT_FALSE(refused.found);
-  EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
-  // Over the navigator's frames, that is no hub at all.
   Navigator navigator;
   for (int f = 0; f < 10; ++f)
     EXPECT_FALSE(
@@ -581,7 +583,7 @@ TEST(Hub, ATrackIsNotStartedWhereABladesBodyGoesOnThroughTheHub) {
   // seed 3, the one among 738 found from scratch over seeds 1-5): not started on, kept by a track.
   const SceneSpec view = accuracy_view(3, 86, k);
   const auto r = render(view);
-  detector.set_params(no_bar);
+  Detector detector(no_bar);
   const Detection& no_bar_found = detector.detect(r.grey, view.pose.roll_deg);
   ASSERT_TRUE(no_bar_found.found) << "the view no longer shows the case";
   EXPECT_LT(hub_error(no_bar_found, r.truth), 3.0);
