@@ -31,12 +31,27 @@ SceneSpec easy_view(double distance_m, double yaw_deg, double phase_deg) {
   return s;
 }
 
-SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k) {
+namespace {
+
+template <typename Draw>
+SceneSpec nth_view(std::uint64_t seed, int index, const Intrinsics& k, Draw draw) {
   std::mt19937_64 rng(seed);
   SceneSpec view;
   for (int i = 0; i <= index; ++i)
-    view = random_structures_view(rng, k);
+    view = draw(rng, k);
   return view;
+}
+
+}  // namespace
+
+SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k) {
+  return nth_view(seed, index, k, random_structures_view);
+}
+
+SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k) {
+  return nth_view(seed, index, k, [](std::mt19937_64& rng, const Intrinsics& camera) {
+    return random_view(rng, camera);
+  });
 }
 
 double hub_error(const Detection& d, const GroundTruth& truth) {

@@ -27,6 +27,8 @@ SceneSpec easy_view(double distance_m = 45.0, double yaw_deg = 10.0, double phas
 
 // The `index`-th view (from 0) random_structures_view draws from `seed`.
 SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k);
+// The `index`-th view (from 0) random_view draws from `seed`, as the accuracy tests do.
+SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k);
 
 // Pixel distance between the detection's hub and the truth (infinity if none).
 double hub_error(const Detection& d, const GroundTruth& truth);

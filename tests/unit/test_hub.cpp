@@ -19,6 +19,7 @@
 #include "turbinenav/vision/spinner.hpp"
 
 using namespace turbinenav;
+using turbinenav::test::accuracy_view;
 using turbinenav::test::easy_view;
 using turbinenav::test::hub_error;
 using turbinenav::test::render;
@@ -30,15 +31,6 @@ Segment ray(cv::Point2f c, double deg, float r0, float r1, float offset = 0.f) {
   const cv::Point2f d(std::sin(a), -std::cos(a));
   const cv::Point2f n(-d.y, d.x);
   return {c + d * r0 + n * offset, c + d * r1 + n * offset};
-}
-
-// View `index` (from 0) of the accuracy views of `seed`.
-SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k) {
-  std::mt19937_64 rng(seed);
-  SceneSpec view;
-  for (int i = 0; i <= index; ++i)
-    view = random_view(rng, k);
-  return view;
 }
 
 // The hint of a track on the true rotor: its hub predicted 2 px off, its tower's width known.
