@@ -171,8 +171,7 @@ void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& s
   // when its width is the one the spinner's range gives the tower, its axis reads the yaw.
   const TowerEdges& edges = estimate_.tower_edges;
   if (estimate_.yaw.ok() || !edges.ok() || !std::isfinite(d.hub.y)) return;
-  const double expected_px =
-      work_camera.fx * params_.turbine.tower_top_diameter / spinner.distance_m;
+  const double expected_px = params_.turbine.tower_top_width_px(work_camera.fx, spinner.distance_m);
   if (std::abs(edges.width_at(d.hub.y) / expected_px - 1.0) >
       params_.spinner_range.max_width_mismatch)
     return;
@@ -239,7 +238,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   }
   if (range > 0.0) {
     hint.tower_width_px =
-        static_cast<float>(work_camera.fx * params_.turbine.tower_top_diameter / range);
+        static_cast<float>(params_.turbine.tower_top_width_px(work_camera.fx, range));
     const double near = range - 3.0 * range_sigma;
     hint.tower_width_ratio =
         static_cast<float>(near > 0.0 ? std::max(params_.tower_width_ratio, range / near) : NAN);
@@ -340,7 +339,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.focal_px = camera.fx;
   const double known_range = std::isfinite(in.distance_m) ? in.distance_m : in.held_distance_m;
   if (known_range > 0.0)
-    in.tower_width_px = camera.fx * params_.turbine.tower_top_diameter / known_range;
+    in.tower_width_px = params_.turbine.tower_top_width_px(camera.fx, known_range);
   in.time_s = time_s;
   f.command = guidance_.step(in);
   f.task = guidance_.task();

@@ -115,7 +115,7 @@ RangeEstimate BladeChordScale::read(const std::vector<BladeAxis>& axes, double f
   const double spread = *std::min_element(sigma, sigma + n);
   r.distance_m = mean + turbine.hub_offset;
   r.sigma_m = spread;
-  r.width_at_top_px = focal_px * turbine.tower_top_diameter / r.distance_m;
+  r.width_at_top_px = turbine.tower_top_width_px(focal_px, r.distance_m);
   r.reason = "blade-chord";
   return r;
 }

@@ -313,15 +313,22 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   r.times.hub_ms += lap_ms(clock);
   const bool tracked = hint.track || (std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y));
   if (params_.weak_rotor_needs_track && !tracked && !std::isfinite(r.spinner.radius_px) &&
-      ((r.tower_index >= 0 && !tower.two_edges && r.blades.size() < 3) ||
-       (r.blades.size() == 2 && seen_blade_bodies() < 2) ||
-       (r.blades.size() == 3 && !(r.tower_index >= 0 && tower.two_edges) && !seen_in_the_image()) ||
-       a_bar_crosses_the_hub(roll_deg))) {
+      too_weak_to_start(tower, roll_deg)) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
     return false;
   }
   return true;
+}
+
+bool Detector::too_weak_to_start(const Tower& tower, double roll_deg) const {
+  const Detection& r = result_;
+  const bool two_edges = r.tower_index >= 0 && tower.two_edges;
+  const bool one_edge = r.tower_index >= 0 && !tower.two_edges;
+  if (one_edge && r.blades.size() < 3) return true;
+  if (r.blades.size() == 2 && seen_blade_bodies() < 2) return true;
+  if (r.blades.size() == 3 && !two_edges && !seen_in_the_image()) return true;
+  return a_bar_crosses_the_hub(roll_deg);
 }
 
 bool Detector::seen_in_the_image() const {

@@ -15,6 +15,10 @@ struct TurbineModel {
 
   // Diameter growth per metre down from the top.
   double taper() const { return (tower_base_diameter - tower_top_diameter) / tower_height; }
+  // The tower top's width in pixels at a horizontal range (focal length in pixels).
+  double tower_top_width_px(double focal_px, double distance_m) const {
+    return focal_px * tower_top_diameter / distance_m;
+  }
 };
 
 }  // namespace turbinenav

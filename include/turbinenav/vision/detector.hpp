@@ -194,6 +194,9 @@ class Detector {
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
   bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
+  // The rotor found about `tower` is one of those DetectorParams::weak_rotor_needs_track lets
+  // continue a track but not start one (its spinner's outline aside).
+  bool too_weak_to_start(const Tower& tower, double roll_deg) const;
   // Blades seen (not only expected) whose direction a solid axis follows.
   int seen_blade_bodies() const;
   // The blades found make a rotor in the image itself, not only as seen from the side.
