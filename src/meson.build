@@ -46,6 +46,7 @@ core_sources = files(
   'mavlink/messages.cpp',
   'mavlink/signing.cpp',
   'nav/navigator.cpp',
+  'nav/same_rotor.cpp',
   'nav/telemetry.cpp',
   'sim/closed_loop.cpp',
   'sim/simulated_autopilot.cpp',

@@ -25,6 +25,7 @@ unit_tests = {
   'estimation' : ['unit/test_estimation.cpp', ['Estimation']],
   'rotor-shape' : ['unit/test_rotor_shape.cpp', ['RotorShape']],
   'spinner-range' : ['unit/test_spinner_range.cpp', ['SpinnerRange']],
+  'track-start' : ['unit/test_track_start.cpp', ['TrackStart']],
   'tracking' : ['unit/test_tracking.cpp',
     ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],
   'blade-chord' : ['unit/test_blade_chord.cpp', ['BladeChord']],

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/angles.hpp"
 #include "turbinenav/estimation/down_blade.hpp"
+#include "turbinenav/nav/same_rotor.hpp"
 #include "turbinenav/tracking/camera_turn.hpp"
 
 namespace turbinenav {
@@ -259,7 +261,17 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
                              work_camera, params_.turbine, params_.estimator);
 
-  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px);
+  if (tracker_.state() == TrackState::kTentative && d.found &&
+      !same_rotor(tentative_blades_deg_, tentative_blade_count_, estimate_.blades_deg,
+                  estimate_.blade_count, params_.confirm_blades_within_deg))
+    tracker_.reset();  // another crossing: the tentative find was never confirmed
+  tracker_.update(time_s, d.found, Eigen::Vector2d(d.hub.x, d.hub.y), estimate_.hub_sigma_px,
+                  d.may_start_track);
+  if (tracker_.state() == TrackState::kTentative) {
+    std::copy(std::begin(estimate_.blades_deg), std::end(estimate_.blades_deg),
+              std::begin(tentative_blades_deg_));
+    tentative_blade_count_ = estimate_.blade_count;
+  }
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
   // The spinner's outline, read once: a check on the tower's range, and a stand-in for it.

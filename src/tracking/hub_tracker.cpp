@@ -68,12 +68,12 @@ void HubTracker::predict(double dt) {
 }
 
 TrackState HubTracker::update(double time_s, bool has_measurement, const Eigen::Vector2d& z,
-                              double sigma) {
+                              double sigma, bool may_start) {
   last_rejected_ = false;
   const bool restart = state_ == TrackState::kNone || state_ == TrackState::kLost ||
                        !(time_s >= time_s_) || time_s - time_s_ > params_.max_gap_s;
   if (restart) {
-    if (has_measurement) {
+    if (has_measurement && may_start) {
       start(time_s, z, sigma);
     } else if (state_ != TrackState::kNone) {
       state_ = TrackState::kLost;
@@ -106,13 +106,13 @@ TrackState HubTracker::update(double time_s, bool has_measurement, const Eigen::
     }
     last_rejected_ = true;
     // A find the next frame does not confirm was never a track; one elsewhere may start one.
-    if (state_ == TrackState::kTentative) {
+    if (state_ == TrackState::kTentative && may_start) {
       start(time_s, z, sigma);
       return state_;
     }
     // Detections that keep landing elsewhere mean the target moved (or the
     // track was wrong): start over where they are.
-    if (++rejections_ >= params_.max_rejections) {
+    if (++rejections_ >= params_.max_rejections && may_start) {
       start(time_s, z, sigma);
       return state_;
     }

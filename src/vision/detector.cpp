@@ -59,6 +59,7 @@ const char* to_string(DetectFailure failure) {
 const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const SearchHint& hint) {
   Detection& r = result_;
   r.found = false;
+  r.may_start_track = false;
   r.failure = DetectFailure::kNoLines;
   r.towers.clear();
   r.tower_index = -1;
@@ -311,9 +312,11 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
                            r.spinner))
     r.hub = r.spinner.centre;
   r.times.hub_ms += lap_ms(clock);
-  const bool tracked = hint.track || (std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y));
-  if (params_.weak_rotor_needs_track && !tracked && !std::isfinite(r.spinner.radius_px) &&
-      too_weak_to_start(tower, roll_deg)) {
+  // A track held is not judged again. About a tentative track's hub a weak find is kept but
+  // marked, so that it may confirm that track without starting another.
+  r.may_start_track = hint.track || !params_.weak_rotor_needs_track ||
+                      std::isfinite(r.spinner.radius_px) || !too_weak_to_start(tower, roll_deg);
+  if (!r.may_start_track && !(std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y))) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();
     return false;

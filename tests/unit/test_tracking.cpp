@@ -94,6 +94,27 @@ TEST(HubTracker, AFindIsATrackOnlyOnceTheNextFrameConfirmsIt) {
   EXPECT_EQ(eager.update(0.0, true, {100.0, 100.0}, 1.0), TrackState::kTracking);
 }
 
+TEST(HubTracker, AFindTooWeakToStartATrackConfirmsOneButStartsNone) {
+  const bool weak = false;
+  HubTracker tracker;
+  // From nothing a weak find starts nothing.
+  EXPECT_EQ(tracker.update(0.0, true, {100.0, 100.0}, 1.0, weak), TrackState::kNone);
+  EXPECT_FALSE(tracker.seen());
+  // Beside a tentative find it confirms it ...
+  tracker.update(1 / 30.0, true, {100.0, 100.0}, 1.0);
+  EXPECT_EQ(tracker.update(2 / 30.0, true, {101.0, 100.0}, 1.0, weak), TrackState::kTracking);
+  // ... and elsewhere it drops the tentative find without starting over at itself.
+  tracker.reset();
+  tracker.update(3 / 30.0, true, {100.0, 100.0}, 1.0);
+  EXPECT_EQ(tracker.update(4 / 30.0, true, {300.0, 50.0}, 1.0, weak), TrackState::kNone);
+  // A confirmed track that weak finds keep missing coasts on and is not moved to them.
+  tracker.update(5 / 30.0, true, {100.0, 100.0}, 1.0);
+  tracker.update(6 / 30.0, true, {100.0, 100.0}, 1.0);
+  for (int i = 7; i < 7 + 2 * tracker.params().max_rejections; ++i)
+    EXPECT_EQ(tracker.update(i / 30.0, true, {300.0, 50.0}, 1.0, weak), TrackState::kCoasting);
+  EXPECT_NEAR(tracker.position().x(), 100.0, 1.0);
+}
+
 TEST(HubTracker, LossTimeFollowsTimestampsNotFrameCounts) {
   // The same gap in seconds loses the track at the same time at 10 and 30 Hz.
   auto loss_time = [](double rate) {

@@ -28,6 +28,10 @@ struct NavigatorParams {
   DetectorParams detector;
   EstimatorParams estimator;
   HubTrackerParams tracker;
+  // A tentative track is confirmed only by a find of the same rotor (see same_rotor.hpp): its
+  // blades within this of the tentative find's. Their angles are read to a degree or two, and a
+  // view changes by far less between frames.
+  double confirm_blades_within_deg = 10.0;
   // The UAV cannot change its range by metres in a frame: a jump needs 1.5 s of agreement.
   ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
   ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
@@ -178,6 +182,9 @@ class Navigator {
   double expected_forward_ = 0.0, expected_right_ = 0.0;
   HeldEstimate held_range_, held_yaw_;
   SearchHint hint_;
+  // The blades of the find a tentative track stands on.
+  double tentative_blades_deg_[3] = {NAN, NAN, NAN};
+  int tentative_blade_count_ = 0;
   double last_held_range_m_ = NAN, last_held_range_sigma_m_ = NAN, last_held_range_time_s_ = NAN;
 };
 

@@ -35,9 +35,10 @@ class HubTracker {
   void set_params(const HubTrackerParams& params) { params_ = params; }
 
   // Advances to `time_s` and fuses the detection when there is one (`has_measurement`).
-  // Returns the state after the frame.
+  // A detection that may not start a track (`may_start` false: too weak to start one) only
+  // continues or confirms this one. Returns the state after the frame.
   TrackState update(double time_s, bool has_measurement, const Eigen::Vector2d& measurement,
-                    double measurement_sigma_px);
+                    double measurement_sigma_px, bool may_start = true);
   void reset();
   // The image moved under the track by `offset` for a reason the filter cannot
   // see (the camera turned): the track goes with it, its velocity does not.

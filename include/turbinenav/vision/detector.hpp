@@ -125,6 +125,10 @@ struct StageTimes {
 
 struct Detection {
   bool found = false;
+  // The find passes what a new track's start needs (DetectorParams::weak_rotor_needs_track), or
+  // continues a track held (SearchHint::track), which is not judged again. A weaker one is found
+  // only about a tentative track's hub: it may confirm that track but not start another.
+  bool may_start_track = false;
   StageTimes times;
   DetectFailure failure = DetectFailure::kNoLines;
   EdgeThresholds thresholds;
