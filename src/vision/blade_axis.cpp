@@ -14,9 +14,37 @@ namespace {
 constexpr int kMaxSamples = 512;
 constexpr int kMaxStations = 64;
 
-// Bilinear grey level; NaN outside the image (and at a NaN position).
+// Whether the bilinear sample at (x, y) has its four pixels in the image (false at NaN).
+bool inside(const cv::Mat& img, double x, double y) {
+  return x >= 0.0 && y >= 0.0 && x <= img.cols - 1.001 && y <= img.rows - 1.001;
+}
+
+// Narrows [first, last] to the samples i of the line p + n (o0 + i step) that are `inside`,
+// to within a sample.
+void run_inside(const cv::Mat& img, cv::Point2d p, cv::Point2d n, double o0, double step,
+                int& first, int& last) {
+  double lo = -INFINITY, hi = INFINITY;  // of the offset o
+  auto within = [&](double start, double direction, double limit) {
+    if (direction == 0.0) {
+      if (!(start >= 0.0 && start <= limit)) lo = INFINITY;
+      return;
+    }
+    const double a = (0.0 - start) / direction, b = (limit - start) / direction;
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  };
+  within(p.x, n.x, img.cols - 1.001);
+  within(p.y, n.y, img.rows - 1.001);
+  if (!(lo <= hi)) {
+    first = last + 1;
+    return;
+  }
+  first = std::max(first, static_cast<int>(std::max(-1.0, std::ceil((lo - o0) / step))));
+  last = std::min(last, static_cast<int>(std::min(1e9, std::floor((hi - o0) / step))));
+}
+
+// Bilinear grey level at a point `inside` the image.
 float sample(const cv::Mat& img, double x, double y) {
-  if (!(x >= 0.0 && y >= 0.0 && x <= img.cols - 1.001 && y <= img.rows - 1.001)) return NAN;
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
   const uchar* r0 = img.ptr<uchar>(y0);
@@ -102,6 +130,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   const int samples = std::min(kMaxSamples, static_cast<int>(2.0 * half / step) + 1);
   const int count = std::clamp(p.stations, 2, kMaxStations);
   std::array<float, kMaxSamples> profile, slope, scratch;
+  std::array<int, kMaxSamples> rising, falling;  // sample indices of the edges' gradient peaks
   std::array<Station, kMaxStations> found;
   int n = 0;
 
@@ -111,19 +140,27 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
                     (p.last_station_widths - p.first_station_widths) * k / (count - 1));
     const cv::Point2d c = hub + dir * t;
     // Near the frame's edge only part of the profile exists; both blade edges
-    // must still be inside it.
-    int first = -1, last = -1;
-    for (int i = 0; i < samples; ++i) {
+    // must still be inside it. The samples inside are one run along the line.
+    auto inside_at = [&](int i) {
+      const double o = -half + i * step;
+      return inside(smoothed, c.x + normal.x * o, c.y + normal.y * o);
+    };
+    int first = 0, last = samples - 1;
+    run_inside(smoothed, c, normal, -half, step, first, last);
+    // The bounds worked out to the last rounding: the samples' own test decides at the ends.
+    while (first > 0 && inside_at(first - 1))
+      --first;
+    while (first <= last && !inside_at(first))
+      ++first;
+    while (last < samples - 1 && inside_at(last + 1))
+      ++last;
+    while (last >= first && !inside_at(last))
+      --last;
+    if (first > last || last - first < samples / 2) continue;
+    for (int i = first; i <= last; ++i) {
       const double o = -half + i * step;
       profile[i] = sample(smoothed, c.x + normal.x * o, c.y + normal.y * o);
-      if (std::isfinite(profile[i])) {
-        if (first < 0) first = i;
-        last = i;
-      } else if (first >= 0) {
-        break;
-      }
     }
-    if (first < 0 || last - first < samples / 2) continue;
     // Derivative per pixel across the blade; the two edges have opposite signs.
     for (int i = first + 1; i < last; ++i)
       slope[i] = (profile[i + 1] - profile[i - 1]) / static_cast<float>(2.0 * step);
@@ -131,17 +168,21 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
     // strong and alike, their midpoint near the profile's centre (where the
     // current hub puts the blade). The strongest gradients alone can belong to
     // a horizon or a tower crossing the profile.
+    // The candidate edges first, so that the pairs are tried among a few peaks, not all samples.
+    int rises = 0, falls = 0;
+    for (int i = first + 2; i <= last - 2; ++i) {
+      if (slope[i] >= p.min_edge_contrast && slope[i] >= slope[i - 1] && slope[i] >= slope[i + 1])
+        rising[rises++] = i;
+      if (-slope[i] >= p.min_edge_contrast && slope[i] <= slope[i - 1] && slope[i] <= slope[i + 1])
+        falling[falls++] = i;
+    }
     int i_max = -1, i_min = -1;
     double best = 0.0;
     const int centre = samples / 2;
-    for (int i = first + 2; i <= last - 2; ++i) {
-      if (!(slope[i] >= p.min_edge_contrast && slope[i] >= slope[i - 1] &&
-            slope[i] >= slope[i + 1]))
-        continue;
-      for (int j = first + 2; j <= last - 2; ++j) {
-        if (!(-slope[j] >= p.min_edge_contrast && slope[j] <= slope[j - 1] &&
-              slope[j] <= slope[j + 1]))
-          continue;
+    for (int r = 0; r < rises; ++r) {
+      const int i = rising[r];
+      for (int f = 0; f < falls; ++f) {
+        const int j = falling[f];
         const double weak = std::min<double>(slope[i], -slope[j]);
         const double strong = std::max<double>(slope[i], -slope[j]);
         if (strong > 4.0 * weak) continue;

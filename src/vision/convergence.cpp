@@ -14,6 +14,7 @@ struct Crossing {
 
 thread_local std::vector<Crossing> crossings;
 thread_local std::vector<float> bins;
+thread_local std::vector<double> angles;
 
 }  // namespace
 
@@ -26,18 +27,21 @@ bool find_convergence(const std::vector<Segment>& lines, const std::vector<char>
   const float side = static_cast<float>(params.side_widths) * scale_px;
   const double min_sin = std::sin(params.min_angle_deg * CV_PI / 180.0);
 
+  // Each line's angle once, not once per pair.
+  angles.resize(lines.size());
+  for (size_t i = 0; i < lines.size(); ++i)
+    angles[i] = undirected_deg(lines[i]);
   crossings.clear();
   for (size_t i = 0; i < lines.size(); ++i) {
     if (excluded[i]) continue;
     for (size_t j = i + 1; j < lines.size(); ++j) {
       if (excluded[j]) continue;
+      const double c = std::abs(undirected_between_deg(angles[i], angles[j]));
       cv::Point2f x;
-      if (!intersect_lines(lines[i], lines[j], x, params.min_angle_deg)) continue;
+      if (c < params.min_angle_deg || !crossing_of_lines(lines[i], lines[j], x)) continue;
       if (x.y < top || x.y > bottom) continue;
       const float axis = tower.axis_x_at(x.y);
       if (!(std::abs(x.x - axis) <= side)) continue;
-      const double c =
-          std::abs(undirected_between_deg(undirected_deg(lines[i]), undirected_deg(lines[j])));
       const double s = std::max(min_sin, std::sin(c * CV_PI / 180.0));
       crossings.push_back(
           {x, static_cast<float>(std::sqrt(lines[i].length() * lines[j].length()) * s)});

@@ -41,6 +41,10 @@ float x_at_y(const Segment& s, float y) {
 
 bool intersect_lines(const Segment& p, const Segment& q, cv::Point2f& out, double min_angle_deg) {
   if (undirected_between_deg(undirected_deg(p), undirected_deg(q)) < min_angle_deg) return false;
+  return crossing_of_lines(p, q, out);
+}
+
+bool crossing_of_lines(const Segment& p, const Segment& q, cv::Point2f& out) {
   const double x1 = p.a.x, y1 = p.a.y, x2 = p.b.x, y2 = p.b.y;
   const double x3 = q.a.x, y3 = q.a.y, x4 = q.b.x, y4 = q.b.y;
   const double den = (x1 - x2) * (y3 - y4) - (y1 - y2) * (x3 - x4);

@@ -27,6 +27,9 @@ float x_at_y(const Segment& s, float y);
 // Intersection of the two infinite lines; false when (nearly) parallel.
 bool intersect_lines(const Segment& p, const Segment& q, cv::Point2f& out,
                      double min_angle_deg = 3.0);
+// The same for lines already known to cross at an angle (no angle test): false only when
+// parallel to rounding.
+bool crossing_of_lines(const Segment& p, const Segment& q, cv::Point2f& out);
 double distance_to_line(const Segment& s, cv::Point2f p);
 
 }  // namespace turbinenav
