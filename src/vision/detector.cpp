@@ -230,15 +230,10 @@ bool Detector::try_tracked_rotor(cv::Size size, double roll_deg, const SearchHin
   return false;
 }
 
-bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
-                          const SearchHint& hint) {
+DetectFailure Detector::find_blades(float radius, double roll_deg) {
   Detection& r = result_;
-  auto clock = std::chrono::steady_clock::now();
   const BladeParams& bp = params_.blades;
-  r.search_radius = std::clamp(static_cast<float>(bp.search_radius_widths) * r.scale_px,
-                               static_cast<float>(bp.min_search_radius_frac * size.height),
-                               static_cast<float>(bp.max_search_radius_frac * size.height));
-
+  r.search_radius = radius;
   select_blade_segments(r.lines, excluded_, r.hub_guess, r.search_radius, selected_, directions_);
   group_blades(r.lines, selected_, directions_, bp.group_tolerance_deg, groups_);
   r.blades = groups_;
@@ -255,25 +250,42 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
     rotor = true;
   }
   rotor = rotor || voted;
-  r.times.blades_ms += lap_ms(clock);
-  if (!rotor) {
-    r.failure = groups_.size() < static_cast<size_t>(params_.min_blades)
-                    ? DetectFailure::kTooFewBlades
-                    : DetectFailure::kBladesInconsistent;
-    return false;
-  }
-  if (static_cast<int>(r.blades.size()) < params_.min_blades) {
-    r.failure = DetectFailure::kTooFewBlades;
-    return false;
-  }
+  if (!rotor)
+    return groups_.size() < static_cast<size_t>(params_.min_blades)
+               ? DetectFailure::kTooFewBlades
+               : DetectFailure::kBladesInconsistent;
+  if (static_cast<int>(r.blades.size()) < params_.min_blades) return DetectFailure::kTooFewBlades;
   const double up = wrap_deg(-roll_deg);
   double nearest_up = 180.0;
   for (const Blade& b : r.blades)
     nearest_up = std::min(nearest_up, angle_between_deg(b.angle_deg, up));
-  if (nearest_up > params_.max_upper_blade_deg) {
-    r.failure = DetectFailure::kNoUpperBlade;
-    return false;
+  return nearest_up > params_.max_upper_blade_deg ? DetectFailure::kNoUpperBlade
+                                                  : DetectFailure::kNone;
+}
+
+bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
+                          const SearchHint& hint) {
+  Detection& r = result_;
+  auto clock = std::chrono::steady_clock::now();
+  const BladeParams& bp = params_.blades;
+  const float widest = static_cast<float>(bp.max_search_radius_frac * size.height);
+  const float radius =
+      std::clamp(static_cast<float>(bp.search_radius_widths) * r.scale_px,
+                 static_cast<float>(bp.min_search_radius_frac * size.height), widest);
+  r.failure = find_blades(radius, roll_deg);
+  // A blade's edges are found only in pieces where it crosses a sky of its own grey, or a
+  // nacelle or the spinner hides its root: its nearest piece can start farther out.
+  const float wider = std::min(widest, static_cast<float>(bp.retry_radius_factor) * radius);
+  if (r.failure != DetectFailure::kNone && wider > radius) {
+    const DetectFailure first = r.failure;
+    r.failure = find_blades(wider, roll_deg);
+    if (r.failure != DetectFailure::kNone) {
+      r.search_radius = radius;
+      r.failure = first;
+    }
   }
+  r.times.blades_ms += lap_ms(clock);
+  if (r.failure != DetectFailure::kNone) return false;
   const bool hub = locate_hub(r.lines, r.blades, tower, r.hub_guess, r.scale_px, params_.hub,
                               r.intersections, r.hub);
   if (hub && params_.refine_with_axes) refine_with_axes(roll_deg, hint.hub);

@@ -412,3 +412,27 @@ TEST(HardCases, AnEdgeInsideTheBladeHangingInFrontOfTheTowerIsTheBlades) {
   EXPECT_GE(limbs, 3);
   EXPECT_LE(4 * limbs_inside, limbs);
 }
+
+// Closed-loop flight 24 at 75 m, 46 degrees off the axis: the upper blade is as bright as the
+// cloud behind it near the hub, and its nearest straight piece starts 64 px out; the tower's
+// top is hidden by the blade in front. At four widths of the tracked range's tower (15 px) the
+// search reached no piece of it, lost every frame, and the UAV hung 75 m out until the time ran
+// out. A search that finds no rotor is tried once twice as wide.
+TEST(HardCases, AnUpperBladeSeenOnlyFarOutIsFoundByTheWiderSearch) {
+  const int flight = 24;
+  const std::uint64_t seed = random_loop_flights(flight + 1)[flight].seed * 100003 + 346;
+  const SceneSpec s = loop_frame(flight, {-50.101, 55.069, 81.520}, 135.45, 0.0, 0.0, seed);
+  const auto r = render(s);
+  const SearchHint hint = track_hint(r, {}, false, {-1.f, -2.f}, 1.0);
+  ASSERT_LT(hint.tower_width_px, 16.f);
+  DetectorParams narrow;
+  narrow.blades.retry_radius_factor = 1.0;
+  Detector without(narrow);
+  const Detection& lost = without.detect(r.grey, 0.0, hint);
+  EXPECT_FALSE(lost.found);
+  EXPECT_EQ(lost.failure, DetectFailure::kNoUpperBlade);
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, 0.0, hint);
+  EXPECT_LT(hub_error(d, r.truth), 4.0) << to_string(d.failure);
+  ASSERT_EQ(d.blades.size(), 3u);
+}

@@ -15,6 +15,7 @@ struct BladeParams {
   double search_radius_widths = 4.0;     // circle radius in tower widths at the top ...
   double min_search_radius_frac = 0.05;  // ... and never less than this fraction of the height
   double max_search_radius_frac = 0.35;  // ... nor more
+  double retry_radius_factor = 2.0;      // where no rotor is found, tried once this much wider
   double group_tolerance_deg = 9.0;      // neighbouring angles closer than this = one blade
   double vote_angle_deg = 120.0;
   double vote_tolerance_deg = 20.0;

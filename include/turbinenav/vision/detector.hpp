@@ -197,6 +197,9 @@ class Detector {
   bool try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint);
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
   bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
+  // Blades about r.hub_guess from the segments within `radius`, voted into a rotor with a blade
+  // pointing up; kNone when found.
+  DetectFailure find_blades(float radius, double roll_deg);
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   // The rotor found about `tower` is one of those DetectorParams::weak_rotor_needs_track lets
   // continue a track but not start one (its spinner's outline aside).
