@@ -1,6 +1,7 @@
 #include "turbinenav/vision/detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 
 #include <cmath>
@@ -194,13 +195,49 @@ bool Detector::try_tower(int index, cv::Size size, double roll_deg, const Search
                                    : static_cast<float>(params_.fallback_width_frac * size.height);
   r.scale_px =
       tower.two_edges && tower.width_at_top_px > 1.f ? tower.width_at_top_px : one_edge_width;
-  r.hub_guess = tower.top;
-  cv::Point2f converged;
-  if (find_convergence(r.lines, excluded_, tower, r.scale_px, size.height, params_.convergence,
-                       converged))
-    r.hub_guess = converged;
-  r.times.towers_ms += lap_ms(clock);
-  return find_rotor(tower, size, roll_deg, hint);
+  auto search = [&] {
+    r.hub_guess = tower.top;
+    cv::Point2f converged;
+    if (find_convergence(r.lines, excluded_, tower, r.scale_px, size.height, params_.convergence,
+                         converged))
+      r.hub_guess = converged;
+    r.times.towers_ms += lap_ms(clock);
+    return find_rotor(tower, size, roll_deg, hint);
+  };
+  if (search()) return true;
+  if (tower.two_edges || hint.tower_width_px > 1.f) return false;
+  const float chord = chord_of_groups(0.5f * one_edge_width);
+  if (!(chord >= params_.measured_width_min_ratio * one_edge_width)) return false;
+  const DetectFailure at_stand_in = r.failure;
+  r.scale_px = std::min(chord, static_cast<float>(params_.tower.max_width_frac * size.width));
+  clock = std::chrono::steady_clock::now();
+  if (search()) return true;
+  r.scale_px = one_edge_width;
+  r.failure = at_stand_in;
+  return false;
+}
+
+float Detector::chord_of_groups(float min_px) const {
+  const Detection& r = result_;
+  std::array<float, 8> chords;
+  int n = 0;
+  for (const Blade& g : groups_) {
+    if (n == static_cast<int>(chords.size())) break;
+    const double a = g.angle_deg * CV_PI / 180.0;
+    const cv::Point2f dir(static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a)));
+    float lo = INFINITY, hi = -INFINITY;
+    for (const int i : g.lines) {
+      const cv::Point2f m = r.lines[i].mid() - r.hub_guess;
+      const float offset = dir.x * m.y - dir.y * m.x;
+      lo = std::min(lo, offset);
+      hi = std::max(hi, offset);
+    }
+    // Collinear pieces of one edge span nothing: a chord needs both of the blade's edges.
+    if (g.lines.size() >= 2 && hi - lo >= min_px) chords[n++] = hi - lo;
+  }
+  if (n == 0) return NAN;
+  std::nth_element(chords.begin(), chords.begin() + n / 2, chords.begin() + n);
+  return chords[n / 2];
 }
 
 bool Detector::try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint) {

@@ -64,11 +64,12 @@ TEST(Accuracy, HubOnVariedViewsAt480x270) {
               detect_ms / frames);
   const auto all = table.row("all");
   // The rotor checks (a blade near up, two blades seen as solid bodies, their
-  // chords alike) refuse wrong hubs, not right ones: 162 within 5 px and 20 farther
-  // off today (153 and 24 while the renderer drew every polygon half a fine pixel too
-  // big); 151 and 30 before the solid-body and chord-ratio tests, 148 and 58
-  // before the blade bodies were required, 147 and 70 before the first checks. So
-  // the rate found counts wrong hubs too: precision is guarded, not it.
+  // chords alike) refuse wrong hubs, not right ones: 169 within 5 px and 16 farther
+  // off today (164 and 16 before a tower seen by one edge was sought again at the width the
+  // blades' edge lines show; 162 and 20 in session 30; 153 and 24 while the renderer drew every
+  // polygon half a fine pixel too big); 151 and 30 before the solid-body and chord-ratio tests, 148
+  // and 58 before the blade bodies were required, 147 and 70 before the first checks. So the rate
+  // found counts wrong hubs too: precision is guarded, not it.
   if (views == kAllViews) {
     EXPECT_GE(within_5px, 157);
     EXPECT_LE(found - within_5px, 24);

@@ -98,8 +98,8 @@ TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
   // 0 of these 1000 scenes since session 30 (seed 5's view 17, a pylon's cross-arm through a
   // crossing, was the last; seed 5 alone: 7 scenes before the body and chord tests, 33 scenes
   // and 72 translations before two blade bodies were required). Seeds 6-10 still show a hub on
-  // 5 of their 1000 scenes, none translating, and only one starts a track: the other finds are
-  // not confirmed by the next frame.
+  // 6 of their 1000 scenes, none translating (5 before the width the blades' edge lines show
+  // was tried: seed 9's view 139 takes a roof's edge and a pylon's leg for blades).
   EXPECT_EQ(scenes_with_hub, 0);
   EXPECT_EQ(t.translations, 0);
 }

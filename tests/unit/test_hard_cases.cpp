@@ -436,3 +436,24 @@ TEST(HardCases, AnUpperBladeSeenOnlyFarOutIsFoundByTheWiderSearch) {
   EXPECT_LT(hub_error(d, r.truth), 4.0) << to_string(d.failure);
   ASSERT_EQ(d.blades.size(), 3u);
 }
+
+// Close up (21 m) a tower seen by one edge is 58 px wide, nearly three times the stand-in for
+// its width: the blades' profiles fell inside the spinner and the rotor was refused as without
+// blade bodies. The blades' own edge lines measure the width it is sought at again.
+TEST(HardCases, CloseUpTheBladesEdgesMeasureTheWidthOneTowerEdgeCannot) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const auto r = render(test::accuracy_view(20261213, 220, k));
+  ASSERT_GT(r.truth.tower_width_at_top_px, 50.0);
+  DetectorParams stand_in;
+  stand_in.measured_width_min_ratio = INFINITY;
+  Detector without(stand_in);
+  const Detection& refused = without.detect(r.grey, r.spec.pose.roll_deg);
+  EXPECT_FALSE(refused.found);
+  EXPECT_EQ(refused.failure, DetectFailure::kBladesWithoutBody);
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, r.spec.pose.roll_deg);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  EXPECT_FALSE(d.towers[d.tower_index].two_edges);
+  EXPECT_LT(hub_error(d, r.truth), 5.0);
+  EXPECT_NEAR(d.scale_px / r.truth.tower_width_at_top_px, 1.0, 0.2);
+}

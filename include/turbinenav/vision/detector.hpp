@@ -89,7 +89,12 @@ struct DetectorParams {
   bool require_hub_body = true;
   int min_blades = 2;
   double fallback_width_frac = 0.08;  // tower width stand-in (fraction of height) with one edge
-  double tower_top_gap_frac = 0.03;   // gaps bridged following a tower edge up (fraction of height)
+  // Close up a tower seen by one edge is far wider than the stand-in, and so are the blades'
+  // roots (a blade's chord near the hub is about the tower top's width): the profiles then
+  // fall inside the spinner. Where no rotor is found at the stand-in, it is sought again at
+  // the blades' chord their edge lines show, when that is this much wider.
+  double measured_width_min_ratio = 1.4;
+  double tower_top_gap_frac = 0.03;  // gaps bridged following a tower edge up (fraction of height)
 
   int tower_top_gap_px(int height) const {
     return std::max(2, static_cast<int>(tower_top_gap_frac * height));
@@ -200,6 +205,10 @@ class Detector {
   // Blades about r.hub_guess from the segments within `radius`, voted into a rotor with a blade
   // pointing up; kNone when found.
   DetectFailure find_blades(float radius, double roll_deg);
+  // The median over the blade groups found of the distance between a group's outermost edge
+  // lines: the blades' chord near the hub. Groups narrower than `min_px` hold one edge only.
+  // NaN where no group shows two.
+  float chord_of_groups(float min_px) const;
   void refine_with_axes(double roll_deg, cv::Point2f prior);
   // The rotor found about `tower` is one of those DetectorParams::weak_rotor_needs_track lets
   // continue a track but not start one (its spinner's outline aside).
