@@ -169,7 +169,14 @@ int soak(long frames) {
 int main(int argc, char** argv) {
   gst_init(&argc, &argv);
   if (argc > 2 && std::string(argv[1]) == "--soak") return soak(std::atol(argv[2]));
-  const int count = argc > 1 ? std::max(10, std::atoi(argv[1])) : 60;
+  // Anything else but a frame count is a mistake, not a run of minutes on a count of 0.
+  char* end = nullptr;
+  const long frames_asked = argc > 1 ? std::strtol(argv[1], &end, 10) : 60;
+  if (argc > 2 || (argc > 1 && (end == argv[1] || *end != '\0' || frames_asked < 1))) {
+    std::fprintf(stderr, "usage: %s [frames-per-regime] | --soak FRAMES\n", argv[0]);
+    return 2;
+  }
+  const int count = static_cast<int>(std::clamp(frames_asked, 10L, 100000L));
   std::printf("%-10s %-8s %9s %9s %9s %9s %9s %10s\n", "size", "regime", "identity", "turbinav",
               "element", "+overlay", "fps", "peak MiB");
   for (const auto& size : {std::pair{480, 270}, std::pair{960, 540}, std::pair{1920, 1080}}) {
