@@ -122,8 +122,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
   if (!std::isfinite(hub.x) || !std::isfinite(hub.y) || !std::isfinite(angle_deg) ||
       !(scale_px > 0.0 && scale_px < 1e6) || smoothed.empty())
     return false;
-  const double a = angle_deg * CV_PI / 180.0;
-  const cv::Point2d dir(std::sin(a), -std::cos(a));
+  const cv::Point2d dir = unit_at_deg(angle_deg);
   const cv::Point2d normal(-dir.y, dir.x);
   const double step = 0.5;  // px between profile samples
   const double half = std::max(4.0, p.half_span_widths * scale_px);

@@ -223,8 +223,7 @@ float Detector::chord_of_groups(float min_px) const {
   int n = 0;
   for (const Blade& g : groups_) {
     if (n == static_cast<int>(chords.size())) break;
-    const double a = g.angle_deg * CV_PI / 180.0;
-    const cv::Point2f dir(static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a)));
+    const cv::Point2f dir(unit_at_deg(g.angle_deg));
     float lo = INFINITY, hi = -INFINITY;
     for (const int i : g.lines) {
       const cv::Point2f m = r.lines[i].mid() - r.hub_guess;
@@ -233,7 +232,7 @@ float Detector::chord_of_groups(float min_px) const {
       hi = std::max(hi, offset);
     }
     // Collinear pieces of one edge span nothing: a chord needs both of the blade's edges.
-    if (g.lines.size() >= 2 && hi - lo >= min_px) chords[n++] = hi - lo;
+    if (hi - lo >= min_px) chords[n++] = hi - lo;
   }
   if (n == 0) return NAN;
   std::nth_element(chords.begin(), chords.begin() + n / 2, chords.begin() + n);

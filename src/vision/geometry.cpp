@@ -12,6 +12,11 @@ double wrap_deg(double deg) {
   return d >= 360.0 ? 0.0 : d;
 }
 
+cv::Point2d unit_at_deg(double angle_deg) {
+  const double a = deg2rad(angle_deg);
+  return {std::sin(a), -std::cos(a)};
+}
+
 double direction_deg(cv::Point2f from, cv::Point2f to) {
   const double dx = static_cast<double>(to.x) - from.x;
   const double dy = static_cast<double>(to.y) - from.y;

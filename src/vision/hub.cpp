@@ -81,8 +81,7 @@ struct Midline {
 // otherwise its one edge, trusted less.
 bool blade_midline(const std::vector<Segment>& lines, const Blade& blade, cv::Point2d hub,
                    double inlier, Midline& out) {
-  const double a = blade.angle_deg * CV_PI / 180.0;
-  const cv::Point2d dir(std::sin(a), -std::cos(a));
+  const cv::Point2d dir = unit_at_deg(blade.angle_deg);
   const cv::Point2d normal(-dir.y, dir.x);
   struct Offset {
     double value, weight;

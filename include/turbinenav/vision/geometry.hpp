@@ -18,6 +18,8 @@ struct Segment {
 
 double wrap_deg(double deg);  // -> [0, 360)
 double direction_deg(cv::Point2f from, cv::Point2f to);
+// The image's unit vector at `angle_deg` from up, clockwise (y down): direction_deg's inverse.
+cv::Point2d unit_at_deg(double angle_deg);
 double undirected_deg(const Segment& s);            // [0, 180), 0 = vertical
 double angle_between_deg(double a, double b);       // smallest difference, [0, 180]
 double undirected_between_deg(double a, double b);  // for [0, 180) angles, [0, 90]
