@@ -3,7 +3,8 @@
 //   turbinenav-fly [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] [--log FILE]
 //   turbinenav-fly --flight N [--log FILE]     the closed-loop test's flight N, flown alone
 //
-// --trace prints the flight once a second (task, estimates against truth, command).
+// --trace prints the flight once a second (task, estimates against truth, command); --grey
+// gives the navigator the frames' grey only, not their colour.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   unsigned long long seed = 1;
   std::string log_path = "out/fly/log.csv";
   int flight = -1;
-  bool trace = false;
+  bool trace = false, grey_only = false;
   const std::map<std::string, std::function<void(const char*)>> options = {
       {"--distance", [&](const char* v) { start.distance_m = std::atof(v); }},
       {"--yaw", [&](const char* v) { start.yaw_deg = std::atof(v); }},
@@ -35,15 +36,15 @@ int main(int argc, char** argv) {
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--trace") {
-      trace = true;
+    if (a == "--trace" || a == "--grey") {
+      (a == "--trace" ? trace : grey_only) = true;
       continue;
     }
     const auto option = options.find(a);
     if (option == options.end() || i + 1 >= argc) {
       std::fprintf(stderr,
                    "usage: %s [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] "
-                   "[--flight N] [--trace] [--log FILE]\n",
+                   "[--flight N] [--trace] [--grey] [--log FILE]\n",
                    argv[0]);
       return 2;
     }
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
     seed = f.seed;
   }
   const TurbineModel model = scene.turbine.data_sheet();
-  const LoopParams params;
+  LoopParams params;
+  params.colour = !grey_only;
   std::vector<LoopSample> log;
   const LoopResult r = run_closed_loop(scene, model, start, params, seed, &log);
 

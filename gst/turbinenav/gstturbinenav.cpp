@@ -52,6 +52,7 @@
 #include "turbinenav/gstturbinenavmeta.h"
 #include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/nav/telemetry.hpp"
+#include "turbinenav/video/chroma.hpp"
 #include "turbinenav/video/grey_view.hpp"
 #include "video_format.hpp"
 
@@ -90,6 +91,7 @@ struct NavState {
   ElementSettings active;
   Navigator navigator;
   cv::Mat scratch;
+  cv::Mat chroma_scratch, chroma_scratch2;  // the frame's colour, where the format packs it
   std::string line;
   FILE* telemetry = nullptr;
   std::string telemetry_path;
@@ -408,7 +410,21 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   const cv::Mat grey = grey_view(
       format, width, height, static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)),
       GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch, limited_range);
-  const NavFrame& f = st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps);
+  const std::uint8_t* in_planes[3] = {nullptr, nullptr, nullptr};
+  std::size_t in_strides[3] = {0, 0, 0};
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(frame) && i < 3; i++) {
+    in_planes[i] = static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
+    in_strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
+  }
+  // The colour only if the estimators ask for it: most frames need none.
+  cv::Mat chroma;
+  const ChromaSource colour = [&]() -> const cv::Mat& {
+    chroma = chroma_view(format, width, height, in_planes, in_strides, st.chroma_scratch,
+                         st.chroma_scratch2);
+    return chroma;
+  };
+  const NavFrame& f =
+      st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps, colour);
 
   if (st.active.overlay && st.frame_writable) {
     std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};

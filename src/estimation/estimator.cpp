@@ -49,7 +49,7 @@ void blade_orientation(const Detection& d, double roll_deg, const EstimatorParam
 void complete_tower_edges(const Detection& d, const cv::Mat& smoothed, const Tower& tower,
                           double top_y, double roll_deg, double pitch_deg, const Intrinsics& camera,
                           const TurbineModel& turbine, const EstimatorParams& params,
-                          FrameEstimate& e) {
+                          const ChromaSource& chroma, FrameEstimate& e) {
   // A single Hough edge is kept as `left`; of a pair, the one fitted is known.
   const int side = !tower.two_edges ? 0 : e.tower_edges.left.ok() ? +1 : -1;
   RotorShapeYaw shapes[2];
@@ -58,8 +58,8 @@ void complete_tower_edges(const Detection& d, const cv::Mat& smoothed, const Tow
                                      e.blade_sigma_deg, k == 0 ? -1 : +1);
   TowerEdges completed;
   if (find_other_tower_edge(smoothed, e.tower_edges, side, top_y, d.hub, e.hub_sigma_px, shapes,
-                            pitch_deg, camera, turbine, params.tower_edges, params.other_edge,
-                            completed))
+                            roll_deg, pitch_deg, camera, turbine, params.tower_edges,
+                            params.other_edge, completed, chroma))
     e.tower_edges = completed;
 }
 
@@ -126,7 +126,8 @@ double axis_lean_off_deg(const TowerEdges& edges, double roll_deg, double pitch_
 
 FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double roll_deg,
                              double pitch_deg, const Intrinsics& camera,
-                             const TurbineModel& turbine, const EstimatorParams& params) {
+                             const TurbineModel& turbine, const EstimatorParams& params,
+                             const ChromaSource& chroma) {
   FrameEstimate e;
   const Tower* tower = d.tower();
   if (!tower) {
@@ -154,7 +155,7 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
     blade_orientation(d, roll_deg, params, e);
     if (!e.tower_edges.ok() && e.blade_count == 3)
       complete_tower_edges(d, smoothed, *tower, top_y, roll_deg, pitch_deg, camera, turbine,
-                           with_taper, e);
+                           with_taper, chroma, e);
     // Only a single edge left alone is read for the yaw on its own (one_edge_yaw.hpp).
     if (!tower->two_edges && e.tower_edges.left.ok() && !e.tower_edges.right.ok()) {
       TowerEdges sided;  // a single edge is fitted as `left`, whichever side it is

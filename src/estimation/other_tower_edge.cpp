@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "turbinenav/estimation/paint_contrast.hpp"
 #include "turbinenav/estimation/range.hpp"
 
 namespace turbinenav {
@@ -46,9 +47,10 @@ EdgeLine other_tower_edge_at(const EdgeLine& edge, int side, double row, double 
 
 bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int side, double top_y,
                            cv::Point2f hub, double hub_sigma_px, const RotorShapeYaw shapes[2],
-                           double pitch_deg, const Intrinsics& camera, const TurbineModel& turbine,
-                           const TowerEdgeParams& fit, const OtherEdgeParams& params,
-                           TowerEdges& completed) {
+                           double roll_deg, double pitch_deg, const Intrinsics& camera,
+                           const TurbineModel& turbine, const TowerEdgeParams& fit,
+                           const OtherEdgeParams& params, TowerEdges& completed,
+                           const ChromaSource& chroma) {
   const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
   if (edges.left.ok() == edges.right.ok() || !std::isfinite(hub.x)) return false;
   const double fx = camera.fx;
@@ -63,6 +65,7 @@ bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int
   int n = 0;
   for (int s : {+1, -1}) {
     if (side != 0 && s != side) continue;
+    cv::Mat paint[2];  // the paint's contrast for each reading, the tower on side s of the edge
     for (int k = 0; k < 2; ++k) {
       const RotorShapeYaw& shape = shapes[k];
       if (!shape.ok() || !(shape.sigma_deg <= params.max_shape_sigma_deg)) continue;
@@ -83,20 +86,59 @@ bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int
       const double width_px = std::abs(predicted.x_at(top_y) - edge.x_at(top_y));
       EdgeLine other;
       const double search = std::max(params.min_search_px, 2.0 * width_px * sigma / dist);
-      if (!fit_edge_near(smoothed, segment_of(predicted, top_y, bottom), search, edges.y_from,
-                         edges.y_to, fit, other) ||
-          !(other.rms_px <= params.max_edge_rms_px) ||
-          !(s * (other.x_at(top_y) - edge.x_at(top_y)) > 0.0))
-        continue;
-      // The pair fitted again as a tower's, so that a shaded limb's outline is found as usual.
-      Tower pair;
-      pair.two_edges = true;
-      pair.top = cv::Point2f(static_cast<float>(0.5 * (edge.x_at(top_y) + other.x_at(top_y))),
-                             static_cast<float>(top_y));
-      pair.left = segment_of(s > 0 ? edge : other, top_y, bottom);
-      pair.right = segment_of(s > 0 ? other : edge, top_y, bottom);
+      auto found_on = [&](const cv::Mat& image, double within_px) {
+        return fit_edge_near(image, segment_of(predicted, top_y, bottom), within_px, edges.y_from,
+                             edges.y_to, fit, other) &&
+               other.rms_px <= params.max_edge_rms_px &&
+               s * (other.x_at(top_y) - edge.x_at(top_y)) > 0.0;
+      };
       TowerEdges both;
-      if (!fit_tower_edges(smoothed, pair, fit, both)) continue;
+      if (found_on(smoothed, search)) {
+        // The pair fitted again as a tower's, so that a shaded limb's outline is found as usual.
+        Tower pair;
+        pair.two_edges = true;
+        pair.top = cv::Point2f(static_cast<float>(0.5 * (edge.x_at(top_y) + other.x_at(top_y))),
+                               static_cast<float>(top_y));
+        pair.left = segment_of(s > 0 ? edge : other, top_y, bottom);
+        pair.right = segment_of(s > 0 ? other : edge, top_y, bottom);
+        if (!fit_tower_edges(smoothed, pair, fit, both)) continue;
+      } else {
+        // No edge in the grey: perhaps a limb as grey as what is behind it, but not as coloured.
+        if (paint[k].empty() && chroma) {
+          const cv::Mat& colour = chroma();
+          if (colour.size() == smoothed.size())
+            paint[k] =
+                paint_contrast(colour, edge, s, width_px, edges.y_from, edges.y_to, params.paint);
+        }
+        // The paint's outline is the one strong step there, at less than half a width from
+        // where the reading puts it.
+        if (paint[k].empty() ||
+            !found_on(paint[k], std::max(search, params.paint_search_widths * width_px)))
+          continue;
+        // The edge seen, found on the paint too: on the grey a lit limb's bright strip shows its
+        // inner side as the edge, pixels in from the outline. Both outlines lean as a vertical
+        // cylinder's, apart by its taper: the paint's short runs (a blade crosses it, the
+        // field's colour fades) only place them.
+        EdgeLine known;
+        if (!fit_edge_near(paint[k], segment_of(edge, top_y, bottom), fit.search_px, edges.y_from,
+                           edges.y_to, fit, known) ||
+            !(known.rms_px <= params.max_edge_rms_px))
+          continue;
+        const double middle = 0.5 * (edges.y_from + edges.y_to);
+        auto leaning = [&](EdgeLine line, double b) {
+          line.a = line.x_at(middle) - b * middle;
+          line.b = b;
+          return line;
+        };
+        const Camera level(camera, Pose{Eigen::Vector3d::Zero(), 0.0, pitch_deg, roll_deg});
+        const double vertical = level.vertical_lean(edge.x_at(middle), middle);
+        known = leaning(known, vertical - s * 0.5 * fit.taper);
+        other = leaning(other, vertical + s * 0.5 * fit.taper);
+        both.left = s > 0 ? known : other;
+        both.right = s > 0 ? other : known;
+        both.y_from = edges.y_from;
+        both.y_to = edges.y_to;
+      }
       const RangeEstimate measured = range_from_tower(both, top_y, pitch_deg, camera, turbine);
       if (!measured.ok() || std::abs(measured.distance_m - dist) >
                                 params.agree_sigmas * std::hypot(sigma, measured.sigma_m))

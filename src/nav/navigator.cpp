@@ -182,8 +182,8 @@ void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& s
 }
 
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
-                                   double pitch_deg, const Intrinsics& camera,
-                                   double yaw_rate_dps) {
+                                   double pitch_deg, const Intrinsics& camera, double yaw_rate_dps,
+                                   const ChromaSource& chroma) {
   const cv::Mat* work = &grey;
   Intrinsics work_camera = camera;
   scale_ = WorkScale{};
@@ -199,6 +199,24 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
       scale_ = WorkScale{f};
     }
   }
+  // The colour at the work image's size, made the first time it is asked for: chroma planes
+  // are often half the frame's.
+  const cv::Mat* work_chroma = nullptr;
+  ChromaSource work_chroma_source;
+  if (chroma)
+    work_chroma_source = [&, size = work->size()]() -> const cv::Mat& {
+      if (work_chroma) return *work_chroma;
+      const cv::Mat& given = chroma();
+      work_chroma = &given;
+      if (given.type() != CV_8UC2 || given.empty()) {
+        work_chroma_.release();
+        work_chroma = &work_chroma_;
+      } else if (given.size() != size) {
+        cv::resize(given, work_chroma_, size, 0.0, 0.0, cv::INTER_LINEAR);
+        work_chroma = &work_chroma_;
+      }
+      return *work_chroma;
+    };
 
   // A turn of the camera since the last frame moved the hub in the image by
   // f * turn: the track must follow it, or it rejects the hub where it now is.
@@ -259,7 +277,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     hint.coarse = detector_.last().scale_px >= params_.coarse_min_tower_px;
   const Detection& d = detector_.detect(*work, roll_deg, hint);
   estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
-                             work_camera, params_.turbine, params_.estimator);
+                             work_camera, params_.turbine, params_.estimator, work_chroma_source);
 
   if (tracker_.state() == TrackState::kTentative && d.found &&
       !same_rotor(tentative_blades_deg_, tentative_blade_count_, estimate_.blades_deg,

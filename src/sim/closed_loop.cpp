@@ -8,6 +8,7 @@
 
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
+#include "turbinenav/video/chroma.hpp"
 
 namespace turbinenav {
 
@@ -45,7 +46,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
   nav_params.turbine = model;
   nav_params.commands_flown = true;
   Navigator navigator(nav_params);
-  cv::Mat bgr, grey;
+  cv::Mat bgr, grey, chroma, yuv;
   GroundTruth truth;
   LoopResult result;
   const double dt = 1.0 / params.frame_rate_hz;
@@ -57,8 +58,14 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     spec.seed = seed * 100003 + static_cast<std::uint64_t>(result.frames);
     renderer.render(spec, bgr, &truth);
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    ChromaSource colour;
+    if (params.colour)
+      colour = [&]() -> const cv::Mat& {
+        chroma_from_bgr(bgr, chroma, yuv);
+        return chroma;
+      };
     const NavFrame& f = navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg,
-                                          spec.intrinsics, vehicle.yaw_rate_dps());
+                                          spec.intrinsics, vehicle.yaw_rate_dps(), colour);
     const Command cmd = f.command;
     vehicle.command(t, cmd);
 

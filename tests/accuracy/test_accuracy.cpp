@@ -11,6 +11,7 @@
 #include "rendered.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/spinner_range.hpp"
+#include "turbinenav/video/chroma.hpp"
 #include "view_count.hpp"
 
 using namespace turbinenav;
@@ -84,6 +85,7 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
   std::vector<double> range_errors, yaw_errors, spinner_errors;
   int frames = 0, signs = 0, signs_right = 0, spinner_without_tower = 0;
   int by_source[4] = {0, 0, 0, 0};
+  cv::Mat chroma, yuv;  // the frames' colour, as the elements and the closed loop give it
   constexpr int kAllViews = 200;
   const int views = views_to_run(kAllViews);
   while (frames < views) {
@@ -92,9 +94,13 @@ TEST(Accuracy, DistanceAndYawOnVariedViewsAt480x270) {
     if (!r.truth.hub_in_view) continue;
     ++frames;
     const Detection& d = detector.detect(r.grey, spec.pose.roll_deg);
+    const ChromaSource colour = [&]() -> const cv::Mat& {
+      chroma_from_bgr(r.bgr, chroma, yuv);
+      return chroma;
+    };
     const FrameEstimate e =
         estimate_frame(d, detector.edge_detector().smoothed(), spec.pose.roll_deg,
-                       spec.pose.pitch_deg, k, spec.turbine.data_sheet());
+                       spec.pose.pitch_deg, k, spec.turbine.data_sheet(), {}, colour);
     if (e.range.ok())
       range_errors.push_back(100.0 * std::abs(e.range.distance_m / r.truth.distance_tower_m - 1.0));
     // The second range cue, on the frame's own yaw as the navigator reads it on its filtered one.

@@ -36,6 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   int height = 1 + (data[2] | (data[3] << 8)) % 1200;
   height = std::min(height, std::max(1, (1 << 20) / width));  // at most a megapixel
   const int mode = data[4] % 3;
+  const int chroma_div = 1 + (data[4] / 3) % 2;  // colour of the frame's size or half it (4:2:0)
   const double roll = static_cast<std::int8_t>(data[5]) / 4.0;
   data += 6;
   size -= 6;
@@ -52,8 +53,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::uint8_t> bgr(static_cast<std::size_t>(width) * height * 3);
   std::uint8_t* planes[1] = {bgr.data()};
   const std::size_t strides[1] = {static_cast<std::size_t>(width) * 3};
+  cv::Mat chroma((height + chroma_div - 1) / chroma_div, (width + chroma_div - 1) / chroma_div,
+                 CV_8UC2, cv::Scalar(128, 128));
+  if (size > 0)
+    for (std::size_t i = 0; i < chroma.total() * 2; ++i)
+      chroma.data[i] = data[(i * 7) % size];
   for (int frame = 0; frame < 3; ++frame) {
-    const NavFrame& f = navigator.process(grey, frame / 30.0, roll, 0.0, camera);
+    const NavFrame& f =
+        navigator.process(grey, frame / 30.0, roll, 0.0, camera, NAN, chroma_source(chroma));
     // No translation without fresh vision, whatever the pixels.
     if (f.command.translates() && !f.fresh) __builtin_trap();
     if (!std::isfinite(f.command.forward) || !std::isfinite(f.command.yaw_rate)) __builtin_trap();

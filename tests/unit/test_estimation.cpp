@@ -12,6 +12,7 @@
 #include "turbinenav/estimation/down_blade.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/one_edge_yaw.hpp"
+#include "turbinenav/estimation/paint_contrast.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -630,8 +631,8 @@ TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
       fit.min_top_y = top;
       TowerEdges found;
       if (find_other_tower_edge(smoothed, one, 0, top, d.hub, e.hub_sigma_px, shapes,
-                                s.pose.pitch_deg, s.intrinsics, model, fit, OtherEdgeParams{},
-                                found)) {
+                                s.pose.roll_deg, s.pose.pitch_deg, s.intrinsics, model, fit,
+                                OtherEdgeParams{}, found)) {
         ++completed;
         const RangeEstimate r = range_from_tower(found, top, s.pose.pitch_deg, s.intrinsics, model);
         ASSERT_TRUE(r.ok());
@@ -640,8 +641,8 @@ TEST(Estimation, TheMissedTowerEdgeIsFoundWhereTheHubAndTheRotorsShapePutIt) {
       }
       const cv::Mat blank(smoothed.size(), CV_8UC1, cv::Scalar(128));
       EXPECT_FALSE(find_other_tower_edge(blank, one, 0, top, d.hub, e.hub_sigma_px, shapes,
-                                         s.pose.pitch_deg, s.intrinsics, model, TowerEdgeParams{},
-                                         OtherEdgeParams{}, found));
+                                         s.pose.roll_deg, s.pose.pitch_deg, s.intrinsics, model,
+                                         TowerEdgeParams{}, OtherEdgeParams{}, found));
     }
   }
   std::printf("the missed edge found on %d of %d views (%d with a sharp enough shape)\n", completed,
@@ -711,4 +712,42 @@ TEST(Estimation, TheDownBladesOutlineIsWhereItsAngleAndChordPutIt) {
   for (BladeAxis& a : d2.axes)
     a.solid = false;
   EXPECT_FALSE(down_blade_span_at(150.0, d2, e2, 0.0).ok());
+}
+
+// A bluish grey tower 20 px wide from x = 100 on green ground, its right half in shadow (grey
+// levels differ, the colour does not): the contrast is the paint's distance, low across the
+// whole tower, a step at each outline, none at the shadow's line.
+TEST(PaintContrast, IsLowOnThePaintLitOrShadedAndStepsAtItsOutline) {
+  cv::Mat chroma(60, 200, CV_8UC2, cv::Scalar(121, 118));  // green: U and V below neutral
+  chroma(cv::Rect(100, 0, 20, 60)).setTo(cv::Scalar(132, 124));
+  chroma(cv::Rect(110, 0, 10, 60)).setTo(cv::Scalar(133, 124));  // the shaded half
+  EdgeLine left;
+  left.a = 99.5, left.b = 0.0, left.points = 40, left.rms_px = 0.3;
+  const cv::Mat c = paint_contrast(chroma, left, +1, 20.0, 10.0, 50.0);
+  ASSERT_EQ(c.type(), CV_8UC1);
+  ASSERT_EQ(c.size(), chroma.size());
+  const int row = 30;
+  EXPECT_LE(c.at<uchar>(row, 105), 4);
+  EXPECT_LE(c.at<uchar>(row, 115), 6);
+  EXPECT_GE(c.at<uchar>(row, 90), 40);
+  EXPECT_GE(c.at<uchar>(row, 130), 40);
+  EXPECT_EQ(c.at<uchar>(5, 90), 0);  // rows outside [10, 50] are not computed
+  // The outline is where the step is steepest: between columns 99 and 100, 119 and 120.
+  auto steepest = [&](int from, int to) {
+    int best = from;
+    for (int x = from; x < to; ++x)
+      if (std::abs(c.at<uchar>(row, x + 1) - c.at<uchar>(row, x)) >
+          std::abs(c.at<uchar>(row, best + 1) - c.at<uchar>(row, best)))
+        best = x;
+    return best;
+  };
+  EXPECT_EQ(steepest(90, 108), 99);
+  EXPECT_EQ(steepest(110, 128), 119);
+  // No colour, colour of another kind, or an edge off the image: nothing.
+  EXPECT_TRUE(paint_contrast(cv::Mat(), left, +1, 20.0, 10.0, 50.0).empty());
+  EXPECT_TRUE(paint_contrast(cv::Mat(60, 200, CV_8UC3), left, +1, 20.0, 10.0, 50.0).empty());
+  EdgeLine off = left;
+  off.a = 500.0;
+  EXPECT_TRUE(paint_contrast(chroma, off, +1, 20.0, 10.0, 50.0).empty());
+  EXPECT_TRUE(paint_contrast(chroma, left, 0, 20.0, 10.0, 50.0).empty());
 }

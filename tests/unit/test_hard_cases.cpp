@@ -5,9 +5,13 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <opencv2/imgproc.hpp>
+
 #include "rendered.hpp"
 #include "turbinenav/estimation/down_blade.hpp"
+#include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/sim/closed_loop.hpp"
+#include "turbinenav/video/chroma.hpp"
 
 using namespace turbinenav;
 using turbinenav::test::easy_view;
@@ -456,4 +460,69 @@ TEST(HardCases, CloseUpTheBladesEdgesMeasureTheWidthOneTowerEdgeCannot) {
   EXPECT_FALSE(d.towers[d.tower_index].two_edges);
   EXPECT_LT(hub_error(d, r.truth), 5.0);
   EXPECT_NEAR(d.scale_px / r.truth.tower_width_at_top_px, 1.0, 0.2);
+}
+
+// Closed-loop flight 23, 75 m out and 48 degrees off the axis: the tower's lit limb shows, its
+// shaded limb is as grey as the field behind it (94 and 94-101 grey levels) and has no edge in
+// the grey at all; the UAV held there for the whole flight. In colour the shaded limb is the
+// paint's bluish grey against green: the pair is found, and measures the range.
+TEST(HardCases, AShadedLimbAsGreyAsTheFieldShowsInItsColour) {
+  const std::uint64_t flight_seed = random_loop_flights(24)[23].seed;
+  int ranged_in_grey = 0, ranged_in_colour = 0;
+  for (const int frame : {1, 2, 3, 300, 310}) {
+    const SceneSpec s = loop_frame(23, {30.613, 67.939, 84.006}, 208.86, 0.0, 0.0,
+                                   flight_seed * 100003 + static_cast<std::uint64_t>(frame));
+    const test::Rendered r = render(s);
+    cv::Mat chroma, scratch;
+    chroma_from_bgr(r.bgr, chroma, scratch);
+    Detector detector;
+    SearchHint hint;
+    hint.track = true;
+    hint.hub =
+        cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
+    const Detection& d = detector.detect(r.grey, 0.0, hint);
+    const FrameEstimate grey_only = estimate_of(detector, d, s);
+    const FrameEstimate coloured =
+        estimate_frame(d, detector.edge_detector().smoothed(), 0.0, 0.0, s.intrinsics,
+                       s.turbine.data_sheet(), {}, chroma_source(chroma));
+    ranged_in_grey += grey_only.range.ok();
+    if (!coloured.range.ok()) continue;
+    ++ranged_in_colour;
+    EXPECT_NEAR(coloured.range.distance_m / r.truth.distance_tower_m, 1.0, 0.06) << frame;
+    EXPECT_TRUE(coloured.yaw.ok()) << frame;
+    EXPECT_NEAR(coloured.yaw.yaw_deg, r.truth.yaw_deg, 4.0) << frame;
+  }
+  std::printf("ranged in grey %d, in colour %d of 5 frames\n", ranged_in_grey, ranged_in_colour);
+  EXPECT_EQ(ranged_in_grey, 0);
+  EXPECT_GE(ranged_in_colour, 4);
+}
+
+// The same through the navigator, the colour given at half the frame's size as a camera's
+// 4:2:0 chroma planes have it: the range is measured, and never without the colour.
+TEST(HardCases, TheNavigatorReadsTheShadedLimbOnHalfSizeChroma) {
+  const std::uint64_t flight_seed = random_loop_flights(24)[23].seed;
+  Navigator with_colour, grey_only;
+  int measured_with = 0, measured_without = 0;
+  for (int frame = 0; frame < 20; ++frame) {
+    const SceneSpec s = loop_frame(23, {30.705, 67.743, 84.006}, 184.23, 0.0, 0.0,
+                                   flight_seed * 100003 + static_cast<std::uint64_t>(frame));
+    const test::Rendered r = render(s);
+    cv::Mat chroma, scratch, half;
+    chroma_from_bgr(r.bgr, chroma, scratch);
+    cv::resize(chroma, half, cv::Size((chroma.cols + 1) / 2, (chroma.rows + 1) / 2), 0.0, 0.0,
+               cv::INTER_AREA);
+    const double t = 0.1 * frame;
+    const NavFrame& a =
+        with_colour.process(r.grey, t, 0.0, 0.0, s.intrinsics, NAN, chroma_source(half));
+    if (std::isfinite(a.distance_measured_m)) {
+      ++measured_with;
+      EXPECT_NEAR(a.distance_measured_m / r.truth.distance_tower_m, 1.0, 0.08) << frame;
+    }
+    measured_without +=
+        std::isfinite(grey_only.process(r.grey, t, 0.0, 0.0, s.intrinsics).distance_measured_m);
+  }
+  std::printf("range measured on %d of 20 frames with the colour, %d without\n", measured_with,
+              measured_without);
+  EXPECT_GE(measured_with, 8);  // 10 here; 15 on the chroma at full size
+  EXPECT_EQ(measured_without, 0);
 }

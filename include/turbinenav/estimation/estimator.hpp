@@ -77,10 +77,12 @@ struct EstimatorParams {
   double max_axis_lean_deg = 0.8;
 };
 
-// Roll and pitch: the camera's attitude, degrees (right side down, up positive).
+// Roll and pitch: the camera's attitude, degrees (right side down, up positive). `chroma`, if
+// given (of `smoothed`'s size), shows a tower's outline its grey does not (paint_contrast.hpp).
 FrameEstimate estimate_frame(const Detection& detection, const cv::Mat& smoothed, double roll_deg,
                              double pitch_deg, const Intrinsics& camera,
-                             const TurbineModel& turbine, const EstimatorParams& params = {});
+                             const TurbineModel& turbine, const EstimatorParams& params = {},
+                             const ChromaSource& chroma = {});
 
 // The frame's yaw from the gap between the hub and the tower's axis on `range` (none: the gap's
 // sign only) and from the rotor's shape, combined. estimate_frame reads it on the tower's range.

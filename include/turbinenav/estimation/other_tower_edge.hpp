@@ -20,6 +20,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "turbinenav/estimation/paint_contrast.hpp"
 #include "turbinenav/estimation/rotor_shape_yaw.hpp"
 #include "turbinenav/estimation/tower_edges.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
@@ -36,6 +37,8 @@ struct OtherEdgeParams {
   double min_search_px = 2.0;       // the other edge is looked for at least this far around
   double max_edge_rms_px = 0.8;     // and taken if its profiles lie this close to a line
   double agree_sigmas = 2.0;        // ranges within this many sigmas are one
+  PaintContrastParams paint;
+  double paint_search_widths = 0.5;  // the paint's outline is sought this many widths around
 };
 
 // Where the tower's other edge stands at range `distance_m`: 2 asin(r / d) in view angle
@@ -49,11 +52,13 @@ EdgeLine other_tower_edge_at(const EdgeLine& edge, int side, double row, double 
 // fitted for psi < 0 and psi > 0 (near the rotor axis it is blind: too blunt
 // there to be used). `top_y`:
 // the tower's top row; `smoothed` the detector's smoothed grey image. True, with
-// both edges in `completed`, when the other was found.
+// both edges in `completed`, when the other was found. Where the grey shows no edge there,
+// `chroma` (paint_contrast.hpp), if given, is searched for the paint's outline.
 bool find_other_tower_edge(const cv::Mat& smoothed, const TowerEdges& edges, int side, double top_y,
                            cv::Point2f hub, double hub_sigma_px, const RotorShapeYaw shapes[2],
-                           double pitch_deg, const Intrinsics& camera, const TurbineModel& turbine,
-                           const TowerEdgeParams& fit, const OtherEdgeParams& params,
-                           TowerEdges& completed);
+                           double roll_deg, double pitch_deg, const Intrinsics& camera,
+                           const TurbineModel& turbine, const TowerEdgeParams& fit,
+                           const OtherEdgeParams& params, TowerEdges& completed,
+                           const ChromaSource& chroma = {});
 
 }  // namespace turbinenav

@@ -134,9 +134,12 @@ class Navigator {
   // roll and pitch the camera's attitude in degrees (right side down, up);
   // `yaw_rate_dps` how fast the camera is turning about the vertical (> 0 to
   // the right; the autopilot's gyro), NaN when unknown: the hub track then
-  // takes the image motion of the camera's own turns for the hub's.
+  // takes the image motion of the camera's own turns for the hub's. `chroma`, if given, makes
+  // the frame's colour when asked (paint_contrast.hpp), covering the frame at `grey`'s size or
+  // any other (chroma planes are often half the luma's); it is called during this call only.
   const NavFrame& process(const cv::Mat& grey, double time_s, double roll_deg, double pitch_deg,
-                          const Intrinsics& camera, double yaw_rate_dps = NAN);
+                          const Intrinsics& camera, double yaw_rate_dps = NAN,
+                          const ChromaSource& chroma = {});
 
   const NavFrame& last() const { return frame_; }
   // The last detection, in work-image coordinates (see work_scale).
@@ -174,7 +177,7 @@ class Navigator {
   Guidance guidance_;
   FrameEstimate estimate_;
   NavFrame frame_;
-  cv::Mat work_;
+  cv::Mat work_, work_chroma_;
   WorkScale scale_;
   int frames_since_full_search_ = 0;
   double last_time_s_ = NAN, last_yaw_rate_dps_ = NAN;

@@ -26,6 +26,7 @@ struct LoopParams {
   double frame_rate_hz = 10.0;
   double max_time_s = 240.0;
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
+  bool colour = true;          // the navigator sees the frames' colour as well as their grey
   // Its turbine model is replaced by run_closed_loop's `model`, and commands_flown set: the
   // simulated vehicle flies every command.
   NavigatorParams navigator;
