@@ -27,13 +27,13 @@ struct Flight {
 }  // namespace
 
 TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
-  // TURBINENAV_CLOSED_LOOP_RUNS sets how many: up to 50 (issue 3's count, 20 minutes here)
-  // outside CI. The first 12 starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
+  // Issue 3's 50 starts (4 minutes here); TURBINENAV_CLOSED_LOOP_RUNS sets fewer. The first
+  // starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
   // skips to a later start: the sanitizers' run, 5x slower, flies one short flight that still
   // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s).
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
   const char* first_env = std::getenv("TURBINENAV_CLOSED_LOOP_FIRST");
-  const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 12;
+  const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 50;
   const int first = first_env ? std::clamp(std::atoi(first_env), 0, 49) : 0;
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
@@ -87,11 +87,9 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Today's level as a guard, only ever raised: 10 of 12 since session 26's range from the
-  // spinner (9 since session 22's tower sized by the last range through a search, 8 since
-  // session 13's range from the blades' chord, 6 before).
-  // A shortened run (the sanitizers') checks the safety of its flights only.
-  if (first == 0 && kRuns == 12) {
-    EXPECT_GE(arrived, 10);
+  // Issue 3's bar, 95 % of the 50 (49 since session 33's tower outline in colour; 47 before). A
+  // shortened run (the sanitizers') checks the safety of its flights only.
+  if (first == 0 && kRuns == 50) {
+    EXPECT_GE(arrived, 48);
   }
 }
