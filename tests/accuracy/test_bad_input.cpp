@@ -16,6 +16,7 @@
 #include "rendered.hpp"
 #include "turbinenav/estimation/tower_edges.hpp"
 #include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/video/chroma.hpp"
 #include "turbinenav/vision/blade_axis.hpp"
 #include "turbinenav/vision/hub_body.hpp"
 #include "turbinenav/vision/spinner.hpp"
@@ -80,11 +81,15 @@ TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
     for (int i = 0; i < per_seed; ++i, ++scenes) {
       const SceneSpec s = random_structures_view(rng, k);
       const auto r = render(s);
+      // With the colour, as the elements give it: a pylon's leg beside a grey roof must not
+      // complete a tower in chroma either.
+      cv::Mat chroma, yuv;
+      chroma_from_bgr(r.bgr, chroma, yuv);
       Navigator navigator;
       bool hub = false;
       for (int f = 0; f < 5; ++f) {
-        const NavFrame& n =
-            navigator.process(r.grey, f / 30.0, s.pose.roll_deg, s.pose.pitch_deg, k);
+        const NavFrame& n = navigator.process(r.grey, f / 30.0, s.pose.roll_deg, s.pose.pitch_deg,
+                                              k, NAN, chroma_source(chroma));
         t.add(n);
         hub |= n.detected;
       }
@@ -99,7 +104,8 @@ TEST(BadInput, StructuresFullOfStraightLinesGiveNoHubAndNoMove) {
   // crossing, was the last; seed 5 alone: 7 scenes before the body and chord tests, 33 scenes
   // and 72 translations before two blade bodies were required). Seeds 6-10 still show a hub on
   // 6 of their 1000 scenes, none translating (5 before the width the blades' edge lines show
-  // was tried: seed 9's view 139 takes a roof's edge and a pylon's leg for blades).
+  // was tried: seed 9's view 139 takes a roof's edge and a pylon's leg for blades); the same
+  // with the colour given (session 33).
   EXPECT_EQ(scenes_with_hub, 0);
   EXPECT_EQ(t.translations, 0);
 }
