@@ -11,6 +11,7 @@
 
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/one_edge_yaw.hpp"
+#include "turbinenav/estimation/paint_contrast.hpp"
 #include "turbinenav/estimation/spinner_range.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
