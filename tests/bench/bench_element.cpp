@@ -39,12 +39,26 @@ struct Run {
   double element_ms = NAN;   // median proc_ms the element reported
 };
 
+// A missing plugin would leave appsrc and fakesink unlinked, and the waits for frames at the
+// sink would never end: no pipeline, no benchmark.
+GstElement* launch_or_exit(const std::string& desc) {
+  GError* error = nullptr;
+  GstElement* pipeline =
+      gst_parse_launch_full(desc.c_str(), nullptr, GST_PARSE_FLAG_FATAL_ERRORS, &error);
+  if (!pipeline || error) {
+    std::fprintf(stderr, "bench-element: cannot build \"%s\": %s (GST_PLUGIN_PATH=build/gst?)\n",
+                 desc.c_str(), error ? error->message : "no pipeline");
+    std::exit(1);
+  }
+  return pipeline;
+}
+
 // Pushes every buffer through "appsrc ! <element> ! fakesink", timing each frame from
 // the push to its arrival at the sink.
 Run run(const std::string& element, const std::vector<GstBuffer*>& frames, const GstCaps* caps) {
   const std::string desc = "appsrc name=src format=time ! " + element +
                            " ! fakesink name=sink sync=false signal-handoffs=true";
-  GstElement* pipeline = gst_parse_launch(desc.c_str(), nullptr);
+  GstElement* pipeline = launch_or_exit(desc);
   GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
   GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
   g_object_set(src, "caps", caps, "block", TRUE, "max-buffers", 1, nullptr);
@@ -63,6 +77,7 @@ Run run(const std::string& element, const std::vector<GstBuffer*>& frames, const
       }),
       &probe);
   gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  GstBus* bus = gst_element_get_bus(pipeline);
   GstClockTime pts = 0;
   for (GstBuffer* frame : frames) {
     // A buffer of its own, as a camera hands over: the element may write into it.
@@ -73,11 +88,17 @@ Run run(const std::string& element, const std::vector<GstBuffer*>& frames, const
     probe.pushed = std::chrono::steady_clock::now();
     gst_app_src_push_buffer(GST_APP_SRC(src), buf);
     // One frame in flight: wait for it before timing the next.
-    while (probe.wall.size() < static_cast<size_t>(pts / (GST_SECOND / 30)))
+    while (probe.wall.size() < static_cast<size_t>(pts / (GST_SECOND / 30))) {
+      if (GstMessage* m = gst_bus_pop_filtered(bus, GST_MESSAGE_ERROR)) {
+        GError* e = nullptr;
+        gst_message_parse_error(m, &e, nullptr);
+        std::fprintf(stderr, "bench-element: the pipeline failed: %s\n", e ? e->message : "?");
+        std::exit(1);
+      }
       g_usleep(20);
+    }
   }
   gst_app_src_end_of_stream(GST_APP_SRC(src));
-  GstBus* bus = gst_element_get_bus(pipeline);
   gst_message_unref(gst_bus_timed_pop_filtered(
       bus, 10 * GST_SECOND, static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR)));
   gst_object_unref(bus);
@@ -127,8 +148,8 @@ long current_rss_kib() {
 int soak(long frames) {
   const int w = 480, h = 270;
   const std::vector<GstBuffer*> clip = make_frames(w, h, true, 120);
-  GstElement* pipeline = gst_parse_launch(
-      "appsrc name=src format=time ! turbinenav overlay=true ! fakesink sync=false", nullptr);
+  GstElement* pipeline =
+      launch_or_exit("appsrc name=src format=time ! turbinenav overlay=true ! fakesink sync=false");
   GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
   GstCaps* caps = gst_caps_from_string(test::caps_string(GST_VIDEO_FORMAT_I420, w, h, 30).c_str());
   g_object_set(src, "caps", caps, "block", TRUE, "max-buffers", 4, nullptr);
