@@ -14,9 +14,11 @@
 
 #include "gst_frames.hpp"
 #include "rendered.hpp"
+#include "turbinenav/estimation/paint_contrast.hpp"
 #include "turbinenav/gstturbinenavattitude.h"
 #include "turbinenav/gstturbinenavmeta.h"
 #include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
 
 using namespace turbinenav;
 using namespace turbinenav::test;
@@ -66,8 +68,10 @@ TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
     for (int i = 0; i < kFrames; ++i) {
       if (out) gst_buffer_unref(out);
       GstBuffer* in = buffer_from_bgr(r.bgr, format, i * kFrame);
-      const NavFrame& f = core.process(grey_the_core_sees(in, format, r.bgr.cols, r.bgr.rows),
-                                       i * 0.1, 0.0, r.spec.pose.pitch_deg, r.spec.intrinsics);
+      const cv::Mat chroma = chroma_the_core_sees(in, format, r.bgr.cols, r.bgr.rows);
+      const NavFrame& f =
+          core.process(grey_the_core_sees(in, format, r.bgr.cols, r.bgr.rows), i * 0.1, 0.0,
+                       r.spec.pose.pitch_deg, r.spec.intrinsics, NAN, chroma_source(chroma));
       ASSERT_EQ(gst_harness_push(harness.h, in), GST_FLOW_OK);
       out = gst_harness_pull(harness.h);
       m = gst_buffer_get_turbine_nav_meta(out);
@@ -504,4 +508,36 @@ TEST(TurbineNavElement, SharedFramesAreReadInPlaceAndCopiedOnlyToDrawOn) {
     gst_buffer_unref(out);
     gst_buffer_unref(in);
   }
+}
+
+// Closed-loop flight 23's first view: the tower's shaded limb as grey as the field, only its
+// colour shows it. The element reads the colour from I420's chroma planes and measures the
+// range; in GRAY8 it has none and measures nothing, as the core does on the grey alone.
+TEST(TurbineNavElement, ReadsTheTowersOutlineInTheFramesColour) {
+  const LoopFlight flight = random_loop_flights(24)[23];
+  SceneSpec s = flight.scene;
+  s.pose.position = Eigen::Vector3d(30.705, 67.743, 84.006);
+  s.pose.heading_deg = 184.23;
+  s.pose.pitch_deg = s.pose.roll_deg = 0.0;
+  int ranged[2] = {0, 0};
+  const GstVideoFormat formats[2] = {GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_GRAY8};
+  for (int k = 0; k < 2; ++k) {
+    Harness harness(caps_string(formats[k], s.intrinsics.width, s.intrinsics.height));
+    for (int i = 0; i < 20; ++i) {
+      s.seed = flight.seed * 100003 + static_cast<std::uint64_t>(i);
+      const Rendered r = render(s);
+      GstBuffer* out = harness.run(r.bgr, formats[k], i * kFrame);
+      ASSERT_NE(out, nullptr);
+      const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
+      ASSERT_NE(m, nullptr);
+      if (std::isfinite(m->distance_m)) {
+        ++ranged[k];
+        EXPECT_NEAR(m->distance_m / r.truth.distance_tower_m, 1.0, 0.08) << i;
+      }
+      gst_buffer_unref(out);
+    }
+  }
+  std::printf("range on %d of 20 frames in I420, %d in GRAY8\n", ranged[0], ranged[1]);
+  EXPECT_GE(ranged[0], 8);
+  EXPECT_EQ(ranged[1], 0);
 }

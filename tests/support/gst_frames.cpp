@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "turbinenav/video/chroma.hpp"
 #include "turbinenav/video/grey_view.hpp"
 #include "turbinenav/video/write_frame.hpp"
 #include "video_format.hpp"
@@ -67,6 +68,25 @@ cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, 
           .clone();
   gst_video_frame_unmap(&frame);
   return grey;
+}
+
+cv::Mat chroma_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height) {
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, format, width, height);
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &info, buffer, GST_MAP_READ))
+    throw std::invalid_argument("buffer does not hold such a frame");
+  const std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
+  std::size_t strides[3] = {0, 0, 0};
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame) && i < 3; i++) {
+    planes[i] = static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
+    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
+  }
+  cv::Mat scratch, scratch2;
+  const cv::Mat chroma =
+      chroma_view(core_format(format), width, height, planes, strides, scratch, scratch2).clone();
+  gst_video_frame_unmap(&frame);
+  return chroma;
 }
 
 std::string buffer_bytes(GstBuffer* buffer) {

@@ -21,6 +21,8 @@ GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTi
 // The grey image turbinenav's core is given for `buffer` of `format` (default strides and,
 // for YUV, caps without colorimetry: limited range, stretched to 0-255), a copy.
 cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height);
+// And the colour it is given when it asks (empty for GRAY8), copied out of the buffer.
+cv::Mat chroma_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height);
 
 // The buffer's bytes, for before/after comparisons.
 std::string buffer_bytes(GstBuffer* buffer);
