@@ -1,5 +1,6 @@
 #include "gst_frames.hpp"
 
+#include <functional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -54,39 +55,44 @@ GstBuffer* buffer_from_bgr(const cv::Mat& bgr, GstVideoFormat format, GstClockTi
   return buf;
 }
 
-cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height) {
+namespace {
+
+// `read` on `buffer` mapped as a frame of `format`; what it returns is copied out before the unmap.
+cv::Mat read_frame(GstBuffer* buffer, GstVideoFormat format, int width, int height,
+                   const std::function<cv::Mat(const GstVideoFrame&)>& read) {
   GstVideoInfo info;
   gst_video_info_set_format(&info, format, width, height);
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, &info, buffer, GST_MAP_READ))
     throw std::invalid_argument("buffer does not hold such a frame");
-  cv::Mat scratch;
-  const cv::Mat grey =
-      grey_view(core_format(format), width, height,
-                static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0)),
-                GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0), scratch, GST_VIDEO_INFO_IS_YUV(&info))
-          .clone();
+  const cv::Mat copy = read(frame).clone();
   gst_video_frame_unmap(&frame);
-  return grey;
+  return copy;
+}
+
+}  // namespace
+
+cv::Mat grey_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height) {
+  cv::Mat scratch;
+  return read_frame(buffer, format, width, height, [&](const GstVideoFrame& frame) {
+    return grey_view(core_format(format), width, height,
+                     static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0)),
+                     GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0), scratch,
+                     GST_VIDEO_INFO_IS_YUV(&frame.info));
+  });
 }
 
 cv::Mat chroma_the_core_sees(GstBuffer* buffer, GstVideoFormat format, int width, int height) {
-  GstVideoInfo info;
-  gst_video_info_set_format(&info, format, width, height);
-  GstVideoFrame frame;
-  if (!gst_video_frame_map(&frame, &info, buffer, GST_MAP_READ))
-    throw std::invalid_argument("buffer does not hold such a frame");
-  const std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
-  std::size_t strides[3] = {0, 0, 0};
-  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame) && i < 3; i++) {
-    planes[i] = static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
-    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
-  }
   cv::Mat scratch, scratch2;
-  const cv::Mat chroma =
-      chroma_view(core_format(format), width, height, planes, strides, scratch, scratch2).clone();
-  gst_video_frame_unmap(&frame);
-  return chroma;
+  return read_frame(buffer, format, width, height, [&](const GstVideoFrame& frame) {
+    const std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
+    std::size_t strides[3] = {0, 0, 0};
+    for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame) && i < 3; i++) {
+      planes[i] = static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
+      strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
+    }
+    return chroma_view(core_format(format), width, height, planes, strides, scratch, scratch2);
+  });
 }
 
 std::string buffer_bytes(GstBuffer* buffer) {
