@@ -410,29 +410,24 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   const cv::Mat grey = grey_view(
       format, width, height, static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, 0)),
       GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0), st.scratch, limited_range);
-  const std::uint8_t* in_planes[3] = {nullptr, nullptr, nullptr};
-  std::size_t in_strides[3] = {0, 0, 0};
+  // The frame's planes, read for the colour and drawn on for the overlay.
+  std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
+  std::size_t strides[3] = {0, 0, 0};
   for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(frame) && i < 3; i++) {
-    in_planes[i] = static_cast<const std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
-    in_strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
+    planes[i] = static_cast<std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
+    strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
   }
   // The colour only if the estimators ask for it: most frames need none.
   cv::Mat chroma;
   const ChromaSource colour = [&]() -> const cv::Mat& {
-    chroma = chroma_view(format, width, height, in_planes, in_strides, st.chroma_scratch,
-                         st.chroma_scratch2);
+    chroma =
+        chroma_view(format, width, height, planes, strides, st.chroma_scratch, st.chroma_scratch2);
     return chroma;
   };
   const NavFrame& f =
       st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps, colour);
 
   if (st.active.overlay && st.frame_writable) {
-    std::uint8_t* planes[3] = {nullptr, nullptr, nullptr};
-    std::size_t strides[3] = {0, 0, 0};
-    for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(frame) && i < 3; i++) {
-      planes[i] = static_cast<std::uint8_t*>(GST_VIDEO_FRAME_PLANE_DATA(frame, i));
-      strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE(frame, i);
-    }
     Canvas canvas(format, width, height, planes, strides);
     draw_overlay(canvas, f, st.navigator.detection(), st.navigator.work_scale(),
                  st.active.nav.guidance, camera.fx);
