@@ -20,6 +20,7 @@ core_sources = files(
   'vision/hub.cpp',
   'vision/hub_body.cpp',
   'vision/lines.cpp',
+  'vision/neutral_contrast.cpp',
   'vision/search_window.cpp',
   'vision/spinner.cpp',
   'vision/tower.cpp',

@@ -275,7 +275,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     frames_since_full_search_ = 0;
   else
     hint.coarse = detector_.last().scale_px >= params_.coarse_min_tower_px;
-  const Detection& d = detector_.detect(*work, roll_deg, hint);
+  const Detection& d = detector_.detect(*work, roll_deg, hint, work_chroma_source);
   estimate_ = estimate_frame(d, detector_.edge_detector().smoothed(), roll_deg, pitch_deg,
                              work_camera, params_.turbine, params_.estimator, work_chroma_source);
 

@@ -57,8 +57,14 @@ const char* to_string(DetectFailure failure) {
   return "?";
 }
 
-const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const SearchHint& hint) {
+const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const SearchHint& hint,
+                                  const ChromaSource& chroma) {
   Detection& r = result_;
+  // Neutral paint is not a turbine's alone: against a blue sky a grey pylon's legs, a building's
+  // roof and a mast are bodies in colour as well (9 more structure scenes of seeds 1-10 showed a
+  // hub). The colour keeps a track on a rotor found in grey; it starts none.
+  chroma_ = chroma && hint.track ? &chroma : nullptr;
+  neutral_made_ = false;
   r.found = false;
   r.may_start_track = false;
   r.failure = DetectFailure::kNoLines;
@@ -114,7 +120,27 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
     if (!r.found) r.failure = tower_failure;
   }
   if (r.found) r.failure = DetectFailure::kNone;
+  chroma_ = nullptr;  // the caller's, valid for this call only
   return r;
+}
+
+bool Detector::fit_axis(cv::Point2d hub, double angle_deg, BladeAxis& axis) {
+  const cv::Mat& grey = edge_detector_.smoothed();
+  const double scale = result_.scale_px;
+  if (fit_blade_axis(grey, hub, angle_deg, scale, params_.axes, axis)) return true;
+  if (!chroma_) return false;
+  if (!neutral_made_) {
+    neutral_made_ = true;
+    const cv::Mat& chroma = (*chroma_)();
+    if (chroma.size() == grey.size()) {
+      NeutralContrastParams p;
+      p.blur_sigma = params_.edges.blur_sigma;
+      neutral_contrast(chroma, p, neutral_);
+    } else {
+      neutral_.release();
+    }
+  }
+  return !neutral_.empty() && fit_blade_axis(neutral_, hub, angle_deg, scale, params_.axes, axis);
 }
 
 void Detector::order_towers(const SearchHint& hint) {
@@ -486,8 +512,7 @@ void Detector::refine_with_axes(double roll_deg, cv::Point2f prior) {
         // In front of the tower a blade's edges are lost among the tower's own.
         if (angle_between_deg(angle, down) < params_.axes_tower_clearance_deg) continue;
         BladeAxis axis;
-        if (fit_blade_axis(edge_detector_.smoothed(), hub, angle, r.scale_px, params_.axes, axis))
-          axes_.push_back(axis);
+        if (fit_axis(hub, angle, axis)) axes_.push_back(axis);
       }
       cv::Point2d refined;
       if (!intersect_axes(axes_, refined, max_miss)) {

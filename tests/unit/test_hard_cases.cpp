@@ -526,3 +526,47 @@ TEST(HardCases, TheNavigatorReadsTheShadedLimbOnHalfSizeChroma) {
   EXPECT_GE(measured_with, 8);  // 10 here; 15 on the chroma at full size
   EXPECT_EQ(measured_without, 0);
 }
+
+// Closed-loop flight 25, 41 m out: the sun lights the upper blades as grey as the blue sky behind
+// them (a few grey levels apart), and their bodies are lost in the grey image; the track held a
+// few frames in two, and the UAV searched for the rest of the flight. In colour a blade is
+// neutral and the sky blue: a held track finds its rotor again. From scratch the colour is not
+// looked at, a grey pylon against a blue sky being as neutral as a blade.
+TEST(HardCases, ABladeAsGreyAsTheBlueSkyKeepsItsTrackInColour) {
+  const std::uint64_t flight_seed = random_loop_flights(26)[25].seed;
+  struct Pose {
+    Eigen::Vector3d position;
+    double heading_deg;
+  };
+  const Pose poses[] = {{{12.626, 39.464, 85.053}, 194.14},
+                        {{13.775, 39.362, 82.780}, 195.40},
+                        {{16.786, 37.336, 82.407}, 200.14},
+                        {{19.783, 36.126, 82.130}, 204.39},
+                        {{18.176, 33.025, 81.808}, 207.93}};
+  int found_in_grey = 0, found_in_colour = 0, started_in_colour = 0, started_in_grey = 0;
+  for (int i = 0; i < 5; ++i) {
+    const SceneSpec s = loop_frame(25, poses[i].position, poses[i].heading_deg, 0.0, 0.0,
+                                   flight_seed * 100003 + static_cast<std::uint64_t>(270 + 30 * i));
+    const test::Rendered r = render(s);
+    cv::Mat chroma, scratch;
+    chroma_from_bgr(r.bgr, chroma, scratch);
+    Detector detector;
+    started_in_grey += detector.detect(r.grey, 0.0).found;
+    started_in_colour += detector.detect(r.grey, 0.0, {}, chroma_source(chroma)).found;
+    SearchHint hint;
+    hint.track = true;
+    hint.hub =
+        cv::Point2f(static_cast<float>(r.truth.hub_px.x()), static_cast<float>(r.truth.hub_px.y()));
+    hint.tower_width_px = static_cast<float>(r.truth.tower_width_at_top_px);
+    found_in_grey += detector.detect(r.grey, 0.0, hint).found;
+    const Detection& d = detector.detect(r.grey, 0.0, hint, chroma_source(chroma));
+    if (!d.found) continue;
+    ++found_in_colour;
+    EXPECT_LT(hub_error(d, r.truth), 6.0) << i;
+  }
+  std::printf("tracked rotor found on %d of 5 frames in colour, %d in grey; from scratch %d, %d\n",
+              found_in_colour, found_in_grey, started_in_colour, started_in_grey);
+  EXPECT_LE(found_in_grey, 1);
+  EXPECT_GE(found_in_colour, 4);
+  EXPECT_EQ(started_in_colour, started_in_grey);
+}

@@ -9,17 +9,13 @@
 // it; so does a blade of the same paint crossing in front.
 #pragma once
 
-#include <functional>
-
 #include <opencv2/core.hpp>
 
 #include "turbinenav/estimation/tower_edges.hpp"
+#include "turbinenav/vision/neutral_contrast.hpp"
 
 namespace turbinenav {
 
-// The frame's colour, made only when asked for (most frames need none): CV_8UC2, each pixel's
-// (U, V) as in YUV, 128 neutral; empty where the frame has none. Empty function: no colour.
-using ChromaSource = std::function<const cv::Mat&()>;
 // A source handing out `chroma` (which must outlive it).
 ChromaSource chroma_source(const cv::Mat& chroma);
 

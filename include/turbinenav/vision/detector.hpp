@@ -14,6 +14,7 @@
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
 #include "turbinenav/vision/lines.hpp"
+#include "turbinenav/vision/neutral_contrast.hpp"
 #include "turbinenav/vision/spinner.hpp"
 #include "turbinenav/vision/tower.hpp"
 
@@ -187,7 +188,10 @@ class Detector {
 
   // `grey` is CV_8UC1; `roll_deg` the camera roll (positive = right side down).
   // Results are in frame coordinates whatever the hint.
-  const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0, const SearchHint& hint = {});
+  // `chroma`: the frame's colour at the size of `grey`, asked for only where a blade's grey
+  // shows no body (see neutral_contrast.hpp).
+  const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0, const SearchHint& hint = {},
+                          const ChromaSource& chroma = {});
 
   const Detection& last() const { return result_; }
   const cv::Mat& edges() const { return edges_; }  // at half resolution after a coarse search
@@ -210,6 +214,8 @@ class Detector {
   // NaN where no group shows two.
   float chord_of_groups(float min_px) const;
   void refine_with_axes(double roll_deg, cv::Point2f prior);
+  // A blade's axis on the grey image, or where it shows none on the frame's colour.
+  bool fit_axis(cv::Point2d hub, double angle_deg, BladeAxis& axis);
   // The rotor found about `tower` is one of those DetectorParams::weak_rotor_needs_track lets
   // continue a track but not start one (its spinner's outline aside).
   bool too_weak_to_start(const Tower& tower, double roll_deg) const;
@@ -240,6 +246,9 @@ class Detector {
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
   SpinnerFinder spinner_finder_;
+  const ChromaSource* chroma_ = nullptr;  // this detection's colour, if any
+  cv::Mat neutral_;                       // its distance from neutral, made once per detection
+  bool neutral_made_ = false;
 };
 
 }  // namespace turbinenav

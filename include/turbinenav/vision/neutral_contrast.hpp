@@ -1,0 +1,30 @@
+// How far each pixel's colour is from neutral grey: the blades' outline where their grey does not
+// show it.
+//
+// Turbines are painted white or light grey. Lit by the sun, a blade's grey can match a blue sky's
+// to a few levels (closed-loop flight 65, 75 m out: blade 232, sky 240, with noise of 4): its
+// edges are lost in the grey image, while its colour stays neutral and the sky's is blue (a
+// chroma distance of about 35). Under an overcast, grey sky there is no such step, and none is
+// needed where the grey already shows one.
+#pragma once
+
+#include <functional>
+
+#include <opencv2/core.hpp>
+
+namespace turbinenav {
+
+// The frame's colour, made only when asked for (most frames need none): CV_8UC2, each pixel's
+// (U, V) as in YUV, 128 neutral; empty where the frame has none. Empty function: no colour.
+using ChromaSource = std::function<const cv::Mat&()>;
+
+struct NeutralContrastParams {
+  double gain = 3.0;        // grey levels per unit of chroma distance (L1, in U and V)
+  double blur_sigma = 1.0;  // smoothed as the detector smooths the grey image
+};
+
+// `chroma`: CV_8UC2 as ChromaSource gives it. `out`: CV_8UC1 of its size, the smoothed distance
+// from neutral; empty when `chroma` is empty or of another type.
+void neutral_contrast(const cv::Mat& chroma, const NeutralContrastParams& params, cv::Mat& out);
+
+}  // namespace turbinenav
