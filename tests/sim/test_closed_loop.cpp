@@ -30,11 +30,12 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   // Issue 3's 50 starts (4 minutes here); TURBINENAV_CLOSED_LOOP_RUNS sets fewer. The first
   // starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
   // skips to a later start: the sanitizers' run, 5x slower, flies one short flight that still
-  // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s).
+  // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s). Starts
+  // from 50 on are ones the recognition was never looked at on: FIRST=50 flies 50 of those.
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
   const char* first_env = std::getenv("TURBINENAV_CLOSED_LOOP_FIRST");
   const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 50;
-  const int first = first_env ? std::clamp(std::atoi(first_env), 0, 49) : 0;
+  const int first = first_env ? std::clamp(std::atoi(first_env), 0, 100000) : 0;
   const LoopParams params;
   const double clearance_margin = 5.0;  // m from any blade
   std::vector<Flight> runs(kRuns);
@@ -87,8 +88,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
       "closed loop: %d of %d runs arrived (issue 3 wants 95 %%); median time %.1f s; minimum blade "
       "clearance %.1f m\n",
       arrived, kRuns, times.empty() ? NAN : times[times.size() / 2], min_clearance);
-  // Issue 3's bar, 95 % of the 50 (49 since session 33's tower outline in colour; 47 before). A
-  // shortened run (the sanitizers') checks the safety of its flights only.
+  // Issue 3's bar, 95 % of the 50 (50 arrive since session 34's blades in colour, 48 in session
+  // 33). A shortened run (the sanitizers') or other starts check the safety of their flights only.
   if (first == 0 && kRuns == 50) {
     EXPECT_GE(arrived, 48);
   }
