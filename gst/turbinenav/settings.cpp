@@ -136,8 +136,10 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
      "T2 with the yaw never measured on a measured range: sideways speed to see the tower past "
      "the blade in front of it (m/s); 0 holds",
      0.0, 5.0, FIELD(double, nav.guidance.peek_speed)},
-    {"peek-time", "Longest such peek until a yaw is measured (s)", 0.0, 600.0,
-     FIELD(double, nav.guidance.peek_max_s)},
+    {"peek-time",
+     "The peek's reach: this long to the right, then to and fro across twice it until a yaw is "
+     "measured (s)",
+     0.0, 600.0, FIELD(double, nav.guidance.peek_max_s)},
     {"hysteresis", "A task's condition must improve by this fraction before it is left", 0.0, 0.95,
      FIELD(double, nav.guidance.hysteresis)},
     {"yaw-rate-gain", "T1: yaw rate per degree of bearing error (1/s)", 0.0, 20.0,

@@ -257,12 +257,23 @@ TEST(Guidance, AYawNeverMeasuredOnAMeasuredRangeIsSoughtByAShortPeekSideways) {
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_EQ(c.down, 0.0);
   EXPECT_DOUBLE_EQ(g.step(at(10.0 + p.peek_max_s - 0.1, 44.0, NAN)).right, p.peek_speed);
-  // ... then it holds: a tower that stays hidden is no reason to wander.
-  EXPECT_FALSE(g.step(at(10.0 + p.peek_max_s + 0.1, 44.0, NAN)).translates());
-  EXPECT_FALSE(g.step(at(40.0, 44.0, NAN)).translates());
-  // A yaw measured gives the next loss of it a peek again.
-  EXPECT_GT(g.step(at(41.0, 44.0, 12.0)).right, 0.0);
-  EXPECT_DOUBLE_EQ(g.step(at(42.0, 44.0, NAN)).right, p.peek_speed);
+  // ... then twice as long to the left, as far past the start: the right may have led onto
+  // the axis, where the tower stays hidden ...
+  c = g.step(at(10.0 + p.peek_max_s + 0.1, 44.0, NAN));
+  EXPECT_DOUBLE_EQ(c.right, -p.peek_speed);
+  EXPECT_EQ(c.forward, 0.0);
+  EXPECT_DOUBLE_EQ(g.step(at(10.0 + 3.0 * p.peek_max_s - 0.1, 44.0, NAN)).right, -p.peek_speed);
+  // ... and to and fro between the two, never farther: a tower that stays hidden is no reason
+  // to wander. Over any whole swing the UAV comes back to where it was.
+  double offset = 0.0;
+  for (double t = 10.0; t < 10.0 + 11.0 * p.peek_max_s; t += 0.1) {
+    offset += 0.1 * g.step(at(t, 44.0, NAN)).right;
+    EXPECT_LE(std::abs(offset), p.peek_speed * p.peek_max_s + 0.1) << t;
+  }
+  EXPECT_NEAR(offset, -p.peek_speed * p.peek_max_s, 0.1);  // ended a swing at the left end
+  // A yaw measured gives the next loss of it a peek again, to the right first.
+  EXPECT_GT(g.step(at(81.0, 44.0, 12.0)).right, 0.0);
+  EXPECT_DOUBLE_EQ(g.step(at(82.0, 44.0, NAN)).right, p.peek_speed);
   // No peek on a range only held, on stale vision, or on a yaw held from before.
   Guidance h;
   GuidanceInput held_only = at(1.0, NAN, NAN);
