@@ -116,11 +116,12 @@ Command Guidance::step(const GuidanceInput& in) {
             std::copysign(std::min(p.lateral_gain * off_by, p.max_lateral), in.held_yaw_deg);
     } else if (std::isfinite(in.distance_m) && in.fresh && std::isfinite(in.time_s)) {
       if (!std::isfinite(peek_since_s_)) peek_since_s_ = in.time_s;
-      // Right for one peek_max_s, then swings of two: left, right, left...
-      const double swings = (in.time_s - peek_since_s_ - p.peek_max_s) / (2.0 * p.peek_max_s);
-      const bool right = swings < 0.0 || static_cast<long long>(swings) % 2 == 1;
-      if (p.peek_max_s > 0.0)
+      if (p.peek_max_s > 0.0) {
+        // Right for one peek_max_s, then swings of two: left, right, left...
+        const double swings = (in.time_s - peek_since_s_ - p.peek_max_s) / (2.0 * p.peek_max_s);
+        const bool right = swings < 0.0 || static_cast<long long>(swings) % 2 == 1;
         cmd.right = std::copysign(std::clamp(p.peek_speed, 0.0, p.max_lateral), right ? 1.0 : -1.0);
+      }
     }
   } else if (off_distance || latest_disagree || unconfirmed) {
     task_ = Task::kT3;

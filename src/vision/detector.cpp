@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/angles.hpp"
+#include "turbinenav/vision/neutral_contrast.hpp"
 
 namespace turbinenav {
 

@@ -31,7 +31,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
   // starts are the same whatever the count. TURBINENAV_CLOSED_LOOP_FIRST
   // skips to a later start: the sanitizers' run, 5x slower, flies one short flight that still
   // searches, centres, aligns and approaches (start 15: the camera 39 deg off, 30 s). Starts
-  // from 50 on are ones the recognition was never looked at on: FIRST=50 flies 50 of those.
+  // from 50 on are not issue 3's: FIRST=50 flies 50 others (README: what they show).
   const char* runs_env = std::getenv("TURBINENAV_CLOSED_LOOP_RUNS");
   const char* first_env = std::getenv("TURBINENAV_CLOSED_LOOP_FIRST");
   const int kRuns = runs_env ? std::clamp(std::atoi(runs_env), 1, 50) : 50;

@@ -12,7 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "turbinenav/estimation/tower_edges.hpp"
-#include "turbinenav/vision/neutral_contrast.hpp"
+#include "turbinenav/vision/chroma_source.hpp"
 
 namespace turbinenav {
 

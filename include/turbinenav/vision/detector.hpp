@@ -9,12 +9,12 @@
 
 #include "turbinenav/vision/blade_axis.hpp"
 #include "turbinenav/vision/blades.hpp"
+#include "turbinenav/vision/chroma_source.hpp"
 #include "turbinenav/vision/convergence.hpp"
 #include "turbinenav/vision/edges.hpp"
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
 #include "turbinenav/vision/lines.hpp"
-#include "turbinenav/vision/neutral_contrast.hpp"
 #include "turbinenav/vision/spinner.hpp"
 #include "turbinenav/vision/tower.hpp"
 

@@ -8,23 +8,17 @@
 // needed where the grey already shows one.
 #pragma once
 
-#include <functional>
-
 #include <opencv2/core.hpp>
 
 namespace turbinenav {
-
-// The frame's colour, made only when asked for (most frames need none): CV_8UC2, each pixel's
-// (U, V) as in YUV, 128 neutral; empty where the frame has none. Empty function: no colour.
-using ChromaSource = std::function<const cv::Mat&()>;
 
 struct NeutralContrastParams {
   double gain = 3.0;        // grey levels per unit of chroma distance (L1, in U and V)
   double blur_sigma = 1.0;  // smoothed as the detector smooths the grey image
 };
 
-// `chroma`: CV_8UC2 as ChromaSource gives it. `out`: CV_8UC1 of its size, the smoothed distance
-// from neutral; empty when `chroma` is empty or of another type.
+// `chroma`: CV_8UC2 as a ChromaSource gives it (chroma_source.hpp). `out`: CV_8UC1 of its size, the
+// smoothed distance from neutral; empty when `chroma` is empty or of another type.
 void neutral_contrast(const cv::Mat& chroma, const NeutralContrastParams& params, cv::Mat& out);
 
 }  // namespace turbinenav
