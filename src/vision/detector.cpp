@@ -404,6 +404,8 @@ bool Detector::too_weak_to_start(const Tower& tower, double roll_deg) const {
   const bool two_edges = r.tower_index >= 0 && tower.two_edges;
   const bool one_edge = r.tower_index >= 0 && !tower.two_edges;
   if (one_edge && r.blades.size() < 3) return true;
+  if (one_edge && params_.upper_blade_body_to_start && !upper_blade_seen_as_body(roll_deg))
+    return true;
   if (r.blades.size() == 2 && seen_blade_bodies() < 2) return true;
   if (r.blades.size() == 3 && !two_edges && !seen_in_the_image()) return true;
   return a_bar_crosses_the_hub(roll_deg);
@@ -432,6 +434,21 @@ bool Detector::a_bar_crosses_the_hub(double roll_deg) const {
         2 * far.stations > params_.axes.stations && 5 * far.stations >= 4 * a.stations)
       return true;
   }
+  return false;
+}
+
+bool Detector::upper_blade_seen_as_body(double roll_deg) const {
+  const Detection& r = result_;
+  const double up = wrap_deg(-roll_deg);
+  const Blade* upper = nullptr;
+  for (const Blade& b : r.blades)
+    if (!upper || angle_between_deg(b.angle_deg, up) < angle_between_deg(upper->angle_deg, up))
+      upper = &b;
+  if (!upper) return false;
+  for (const BladeAxis& a : r.axes)
+    if (a.solid &&
+        angle_between_deg(axis_angle_deg(a), upper->angle_deg) <= params_.seen_blade_axis_deg)
+      return true;
   return false;
 }
 

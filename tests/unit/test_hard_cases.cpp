@@ -448,18 +448,31 @@ TEST(HardCases, CloseUpTheBladesEdgesMeasureTheWidthOneTowerEdgeCannot) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const auto r = render(test::accuracy_view(20261213, 220, k));
   ASSERT_GT(r.truth.tower_width_at_top_px, 50.0);
-  DetectorParams stand_in;
+  // Its blade pointing up leaves the frame before the axis's stations: on one tower edge that
+  // starts no track (DetectorParams::upper_blade_body_to_start), which is not what is looked at
+  // here; the track it keeps is checked below.
+  DetectorParams measured;
+  measured.upper_blade_body_to_start = false;
+  DetectorParams stand_in = measured;
   stand_in.measured_width_min_ratio = INFINITY;
   Detector without(stand_in);
   const Detection& refused = without.detect(r.grey, r.spec.pose.roll_deg);
   EXPECT_FALSE(refused.found);
   EXPECT_EQ(refused.failure, DetectFailure::kBladesWithoutBody);
-  Detector detector;
+  Detector detector(measured);
   const Detection& d = detector.detect(r.grey, r.spec.pose.roll_deg);
   ASSERT_TRUE(d.found) << to_string(d.failure);
   EXPECT_FALSE(d.towers[d.tower_index].two_edges);
   EXPECT_LT(hub_error(d, r.truth), 5.0);
   EXPECT_NEAR(d.scale_px / r.truth.tower_width_at_top_px, 1.0, 0.2);
+  // A track on that rotor keeps it, at the width the blades' edges measured.
+  SearchHint track;
+  track.track = true;
+  track.hub = d.hub;
+  detector.set_params(DetectorParams{});
+  const Detection& kept = detector.detect(r.grey, r.spec.pose.roll_deg, track);
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), 5.0);
 }
 
 // Closed-loop flight 23, 75 m out and 48 degrees off the axis: the tower's lit limb shows, its

@@ -586,6 +586,39 @@ TEST(Hub, ATrackIsNotStartedWhereABladesBodyGoesOnThroughTheHub) {
   EXPECT_LT(hub_error(kept, r.truth), 3.0);
 }
 
+TEST(Hub, ATrackIsNotStartedOnOneTowerEdgeWithoutTheUpperBladesBody) {
+  // Structures seed 6, view 178: a pylon's leg as the tower's one edge, a building's face and a
+  // brace as two blade bodies, a few segments of the lattice above as the blade pointing up.
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  DetectorParams no_upper;
+  no_upper.upper_blade_body_to_start = false;
+  expect_only_that_rule_refuses(6, 178, no_upper);
+  // Over the navigator's frames, that is no hub at all (it was on all of 300 before).
+  const SceneSpec pylon = test::structures_view(6, 178, k);
+  const auto p = render(pylon);
+  Navigator navigator;
+  for (int f = 0; f < 10; ++f)
+    EXPECT_FALSE(
+        navigator.process(p.grey, f / 30.0, pylon.pose.roll_deg, pylon.pose.pitch_deg, k).detected)
+        << f;
+
+  // A turbine 61 m out so seen (accuracy view 34 of seed 2, its blade up not fitted): not
+  // started on, kept by a track.
+  const SceneSpec view = accuracy_view(2, 34, k);
+  const auto r = render(view);
+  Detector detector(no_upper);
+  const Detection& without_rule = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(without_rule.found) << "the view no longer shows the case";
+  EXPECT_LT(hub_error(without_rule, r.truth), 3.0);
+  detector.set_params(DetectorParams{});
+  const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
+  EXPECT_FALSE(scratch.found);
+  EXPECT_EQ(scratch.failure, DetectFailure::kTooWeakToStart);
+  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), 6.0);
+}
+
 TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
   // Three blades 120 degrees apart only as seen from far off the axis (BladeParams::
   // max_view_yaw_deg) are what lattice braces and roof edges crossing make too: 9 of the 15

@@ -67,6 +67,13 @@ struct DetectorParams {
   // a building's face (structure scene 1/197, translating); an axis within this of a blade's
   // direction is that blade's.
   double seen_blade_axis_deg = 12.0;
+  // So does a rotor on one tower edge whose blade nearest up is not seen as a body: of three
+  // blades one is always within 60 degrees of up, against the sky, and on one edge only it is
+  // the rotor's best evidence. On a pylon or a roof the "blade" up is often a few segments of
+  // braces or wires (5 of the 10 structure scenes of seeds 1-20 found from scratch, against 12
+  // of 313 turbines found from scratch on 400 varied views, which a third blade's body, the
+  // other tower edge or the spinner starts later, and a track keeps).
+  bool upper_blade_body_to_start = true;
   // And so does a rotor one of whose blade bodies goes on straight beyond the hub, as wide and
   // as plain: a blade ends at its hub, a lattice pylon's cross-arm or brace passes through the
   // crossing taken for one (structure scene 5/17). Beyond an upward blade is the tower; beyond a
@@ -221,6 +228,8 @@ class Detector {
   bool too_weak_to_start(const Tower& tower, double roll_deg) const;
   // Blades seen (not only expected) whose direction a solid axis follows.
   int seen_blade_bodies() const;
+  // The blade found nearest up is seen as a body (a solid axis follows it).
+  bool upper_blade_seen_as_body(double roll_deg) const;
   // The blades found make a rotor in the image itself, not only as seen from the side.
   bool seen_in_the_image() const;
   // A solid blade axis goes on beyond the hub as the same body (DetectorParams::bar_max_turn_deg).
