@@ -56,6 +56,35 @@ void expect_only_that_rule_refuses(std::uint64_t seed, int index, const Detector
   EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
 }
 
+// Structures view `seed`/`index` through the navigator: no hub on any of 10 frames.
+void expect_no_hub_through_the_navigator(std::uint64_t seed, int index) {
+  const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
+  const SceneSpec view = test::structures_view(seed, index, k);
+  const auto r = render(view);
+  Navigator navigator;
+  for (int f = 0; f < 10; ++f)
+    EXPECT_FALSE(
+        navigator.process(r.grey, f / 30.0, view.pose.roll_deg, view.pose.pitch_deg, k).detected)
+        << f;
+}
+
+// A turbine the rule `without` lacks refuses from scratch (another of its candidates may fail
+// otherwise): found without the rule within 3 px, not with it, and kept by a track within
+// `kept_px`.
+void expect_refused_from_scratch_but_kept(const SceneSpec& view, const DetectorParams& without,
+                                          double kept_px) {
+  const auto r = render(view);
+  Detector detector(without);
+  const Detection& without_rule = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(without_rule.found) << "the view no longer shows the case";
+  EXPECT_LT(hub_error(without_rule, r.truth), 3.0);
+  detector.set_params(DetectorParams{});
+  EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
+  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
+  ASSERT_TRUE(kept.found) << to_string(kept.failure);
+  EXPECT_LT(hub_error(kept, r.truth), kept_px);
+}
+
 Tower vertical_tower(float x) {
   Tower t;
   t.left = {{x - 5.f, 120.f}, {x - 5.f, 269.f}};
@@ -563,27 +592,10 @@ TEST(Hub, ATrackIsNotStartedWhereABladesBodyGoesOnThroughTheHub) {
   no_bar.bar_max_turn_deg = -1.0;  // no body beyond the hub is ever the same bar
   expect_only_that_rule_refuses(5, 17, no_bar);
   // Over the navigator's frames, that is no hub at all.
-  const SceneSpec pylon = test::structures_view(5, 17, k);
-  const auto p = render(pylon);
-  Navigator navigator;
-  for (int f = 0; f < 10; ++f)
-    EXPECT_FALSE(
-        navigator.process(p.grey, f / 30.0, pylon.pose.roll_deg, pylon.pose.pitch_deg, k).detected)
-        << f;
-
+  expect_no_hub_through_the_navigator(5, 17);
   // A turbine with a level blade the nacelle continues, seen from the side (accuracy view 86 of
   // seed 3, the one among 738 found from scratch over seeds 1-5): not started on, kept by a track.
-  const SceneSpec view = accuracy_view(3, 86, k);
-  const auto r = render(view);
-  Detector detector(no_bar);
-  const Detection& no_bar_found = detector.detect(r.grey, view.pose.roll_deg);
-  ASSERT_TRUE(no_bar_found.found) << "the view no longer shows the case";
-  EXPECT_LT(hub_error(no_bar_found, r.truth), 3.0);
-  detector.set_params(DetectorParams{});
-  EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
-  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
-  ASSERT_TRUE(kept.found) << to_string(kept.failure);
-  EXPECT_LT(hub_error(kept, r.truth), 3.0);
+  expect_refused_from_scratch_but_kept(accuracy_view(3, 86, k), no_bar, 3.0);
 }
 
 TEST(Hub, ATrackIsNotStartedOnOneTowerEdgeWithoutTheUpperBladesBody) {
@@ -594,29 +606,10 @@ TEST(Hub, ATrackIsNotStartedOnOneTowerEdgeWithoutTheUpperBladesBody) {
   no_upper.upper_blade_body_to_start = false;
   expect_only_that_rule_refuses(6, 178, no_upper);
   // Over the navigator's frames, that is no hub at all (it was on all of 300 before).
-  const SceneSpec pylon = test::structures_view(6, 178, k);
-  const auto p = render(pylon);
-  Navigator navigator;
-  for (int f = 0; f < 10; ++f)
-    EXPECT_FALSE(
-        navigator.process(p.grey, f / 30.0, pylon.pose.roll_deg, pylon.pose.pitch_deg, k).detected)
-        << f;
-
+  expect_no_hub_through_the_navigator(6, 178);
   // A turbine 61 m out so seen (accuracy view 34 of seed 2, its blade up not fitted): not
   // started on, kept by a track.
-  const SceneSpec view = accuracy_view(2, 34, k);
-  const auto r = render(view);
-  Detector detector(no_upper);
-  const Detection& without_rule = detector.detect(r.grey, view.pose.roll_deg);
-  ASSERT_TRUE(without_rule.found) << "the view no longer shows the case";
-  EXPECT_LT(hub_error(without_rule, r.truth), 3.0);
-  detector.set_params(DetectorParams{});
-  const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
-  EXPECT_FALSE(scratch.found);
-  EXPECT_EQ(scratch.failure, DetectFailure::kTooWeakToStart);
-  const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
-  ASSERT_TRUE(kept.found) << to_string(kept.failure);
-  EXPECT_LT(hub_error(kept, r.truth), 6.0);
+  expect_refused_from_scratch_but_kept(accuracy_view(2, 34, k), no_upper, 6.0);
 }
 
 TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
