@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
+#include "turbinenav/vision/chroma_distance.hpp"
 
 namespace turbinenav {
 
@@ -45,21 +44,10 @@ cv::Mat paint_contrast(const cv::Mat& chroma, const EdgeLine& edge, int inward, 
     x_min = std::min(x_min, edge.x_at(y)), x_max = std::max(x_max, edge.x_at(y));
   const int col_from = std::max(0, static_cast<int>(std::floor(x_min - reach)));
   const int col_to = std::min(chroma.cols - 1, static_cast<int>(std::ceil(x_max + reach)));
-  cv::Mat contrast(chroma.size(), CV_8UC1, cv::Scalar(0));
-  if (col_to < col_from) return contrast;
-  for (int y = row_from; y <= row_to; ++y) {
-    const cv::Vec2b* c = chroma.ptr<cv::Vec2b>(y);
-    unsigned char* out = contrast.ptr<unsigned char>(y);
-    for (int x = col_from; x <= col_to; ++x)
-      out[x] = cv::saturate_cast<unsigned char>(
-          params.gain * (std::abs(c[x][0] - paint_u) + std::abs(c[x][1] - paint_v)));
-  }
-  if (params.blur_sigma > 0.0) {
-    cv::Mat band =
-        contrast(cv::Rect(col_from, row_from, col_to - col_from + 1, row_to - row_from + 1));
-    cv::GaussianBlur(band, band, cv::Size(0, 0), params.blur_sigma, params.blur_sigma,
-                     cv::BORDER_REPLICATE);
-  }
+  cv::Mat contrast;
+  chroma_distance(chroma, cv::Vec2b(static_cast<uchar>(paint_u), static_cast<uchar>(paint_v)),
+                  cv::Rect(col_from, row_from, col_to - col_from + 1, row_to - row_from + 1),
+                  params.gain, params.blur_sigma, contrast);
   return contrast;
 }
 

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/angles.hpp"
-#include "turbinenav/vision/neutral_contrast.hpp"
+#include "turbinenav/vision/chroma_distance.hpp"
 
 namespace turbinenav {
 
@@ -444,24 +444,21 @@ bool Detector::upper_blade_seen_as_body(double roll_deg) const {
   for (const Blade& b : r.blades)
     if (!upper || angle_between_deg(b.angle_deg, up) < angle_between_deg(upper->angle_deg, up))
       upper = &b;
-  if (!upper) return false;
-  for (const BladeAxis& a : r.axes)
+  return upper && seen_as_body(*upper);
+}
+
+bool Detector::seen_as_body(const Blade& blade) const {
+  for (const BladeAxis& a : result_.axes)
     if (a.solid &&
-        angle_between_deg(axis_angle_deg(a), upper->angle_deg) <= params_.seen_blade_axis_deg)
+        angle_between_deg(axis_angle_deg(a), blade.angle_deg) <= params_.seen_blade_axis_deg)
       return true;
   return false;
 }
 
 int Detector::seen_blade_bodies() const {
-  const Detection& r = result_;
   int seen = 0;
-  for (const Blade& b : r.blades)
-    for (const BladeAxis& a : r.axes)
-      if (a.solid &&
-          angle_between_deg(axis_angle_deg(a), b.angle_deg) <= params_.seen_blade_axis_deg) {
-        ++seen;
-        break;
-      }
+  for (const Blade& b : result_.blades)
+    seen += seen_as_body(b);
   return seen;
 }
 

@@ -196,7 +196,7 @@ class Detector {
   // `grey` is CV_8UC1; `roll_deg` the camera roll (positive = right side down).
   // Results are in frame coordinates whatever the hint.
   // `chroma`: the frame's colour at the size of `grey`, asked for only where a blade's grey
-  // shows no body (see neutral_contrast.hpp).
+  // shows no body (see chroma_distance.hpp).
   const Detection& detect(const cv::Mat& grey, double roll_deg = 0.0, const SearchHint& hint = {},
                           const ChromaSource& chroma = {});
 
@@ -226,9 +226,11 @@ class Detector {
   // The rotor found about `tower` is one of those DetectorParams::weak_rotor_needs_track lets
   // continue a track but not start one (its spinner's outline aside).
   bool too_weak_to_start(const Tower& tower, double roll_deg) const;
+  // A solid axis follows `blade`'s direction.
+  bool seen_as_body(const Blade& blade) const;
   // Blades seen (not only expected) whose direction a solid axis follows.
   int seen_blade_bodies() const;
-  // The blade found nearest up is seen as a body (a solid axis follows it).
+  // The blade found nearest up is seen_as_body.
   bool upper_blade_seen_as_body(double roll_deg) const;
   // The blades found make a rotor in the image itself, not only as seen from the side.
   bool seen_in_the_image() const;
