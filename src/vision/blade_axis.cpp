@@ -43,15 +43,23 @@ void run_inside(const cv::Mat& img, cv::Point2d p, cv::Point2d n, double o0, dou
   last = std::min(last, static_cast<int>(std::min(1e9, std::floor((hi - o0) / step))));
 }
 
-// Bilinear grey level at a point `inside` the image.
-float sample(const cv::Mat& img, double x, double y) {
-  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
-  const uchar* r0 = img.ptr<uchar>(y0);
-  const uchar* r1 = img.ptr<uchar>(y0 + 1);
-  const float top = r0[x0] + (r0[x0 + 1] - r0[x0]) * fx;
-  const float bottom = r1[x0] + (r1[x0 + 1] - r1[x0]) * fx;
-  return top + (bottom - top) * fy;
+// Bilinear grey levels at p + i d for i in [first, last], all `inside` the image. In float:
+// the positions stay well within a thousandth of a pixel, and the loop runs several times faster.
+void sample_run(const cv::Mat& img, cv::Point2d p, cv::Point2d d, int first, int last, float* out) {
+  const float px = static_cast<float>(p.x), py = static_cast<float>(p.y);
+  const float dx = static_cast<float>(d.x), dy = static_cast<float>(d.y);
+  const uchar* data = img.data;
+  const size_t stride = img.step[0];
+  for (int i = first; i <= last; ++i) {
+    const float x = px + dx * static_cast<float>(i), y = py + dy * static_cast<float>(i);
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const uchar* r0 = data + static_cast<size_t>(y0) * stride + x0;
+    const uchar* r1 = r0 + stride;
+    const float top = r0[0] + (r0[1] - r0[0]) * fx;
+    const float bottom = r1[0] + (r1[1] - r1[0]) * fx;
+    out[i] = top + (bottom - top) * fy;
+  }
 }
 
 // Sub-pixel position of an extremum at index i of v by a parabola through its neighbours.
@@ -156,10 +164,7 @@ bool fit_blade_axis(const cv::Mat& smoothed, cv::Point2d hub, double angle_deg, 
     while (last >= first && !inside_at(last))
       --last;
     if (first > last || last - first < samples / 2) continue;
-    for (int i = first; i <= last; ++i) {
-      const double o = -half + i * step;
-      profile[i] = sample(smoothed, c.x + normal.x * o, c.y + normal.y * o);
-    }
+    sample_run(smoothed, c + normal * (-half), normal * step, first, last, profile.data());
     // Derivative per pixel across the blade; the two edges have opposite signs.
     for (int i = first + 1; i < last; ++i)
       slope[i] = (profile[i + 1] - profile[i - 1]) / static_cast<float>(2.0 * step);
