@@ -1,7 +1,7 @@
 gtest_dep = dependency('gtest', main : true)
 
 test_support = static_library('test-support', 'support/rendered.cpp', 'support/accuracy_table.cpp',
-  'support/view_count.cpp',
+  'support/view_count.cpp', 'support/hover.cpp',
   dependencies : [core_dep])
 support_dep = declare_dependency(link_with : test_support,
   include_directories : include_directories('support'),

@@ -95,8 +95,12 @@ bool SpinnerFinder::find(const cv::Mat& smoothed, cv::Rect window, cv::Point2f h
   std::fill(refined, refined + kCandidates, cv::Point2d(NAN, NAN));
   for (int i = 0; i < n; ++i) {
     Spinner coarse, s;
-    if (!outline_about(candidates[i], loose, p, coarse)) continue;
-    refined[i] = cv::Point2d(coarse.centre);
+    if (outline_about(candidates[i], loose, p, coarse))
+      refined[i] = cv::Point2d(coarse.centre);
+    else if (cv::Point2d centre; consensus_centre(candidates[i], loose, p, centre))
+      refined[i] = centre;
+    else
+      continue;
     // Peaks on one outline's votes bring it to the same centre.
     bool again = false;
     for (int j = 0; j < i; ++j)
@@ -169,6 +173,75 @@ void SpinnerFinder::vote_centres(const cv::Mat& smoothed, cv::Point2d origin, in
   cv::GaussianBlur(votes_, votes_, cv::Size(3, 3), 0.0);
 }
 
+namespace {
+constexpr int kMaxTriples = 64;  // of peaks on three rays, tried as circles
+}  // namespace
+
+bool SpinnerFinder::consensus_centre(cv::Point2d centre, double tolerance_px,
+                                     const SpinnerParams& p, cv::Point2d& found) {
+  const int rays = rays_, third = rays_ / 3;
+  if (third < 2) return false;
+  // The peaks as points, ray by ray.
+  points_.clear();
+  ray_start_.assign(rays + 1, 0);
+  for (int k = 0; k < rays; ++k) {
+    ray_start_[k] = static_cast<int>(points_.size());
+    const double t = 2.0 * kPi * k / rays;
+    const double ux = std::cos(t), uy = std::sin(t);
+    const double* pk = peaks_.data() + static_cast<size_t>(k) * samples_;
+    for (int m = 0; m < samples_; ++m)
+      if (std::isfinite(pk[m])) points_.emplace_back(centre.x + pk[m] * ux, centre.y + pk[m] * uy);
+  }
+  ray_start_[rays] = static_cast<int>(points_.size());
+  const double reach = 2.0 * tolerance_px, residual = p.max_residual_px;
+  const int needed = static_cast<int>(std::ceil(p.min_support * rays));
+  int best = 0;
+  double best_radius = 0.0;
+  for (int a = 0; a < third; ++a) {
+    const int ka = a, kb = a + third, kc = a + 2 * third;
+    // Rays crossing many edges (a lattice, noise) add little but time: a few peaks each.
+    if ((ray_start_[ka + 1] - ray_start_[ka]) * (ray_start_[kb + 1] - ray_start_[kb]) *
+            (ray_start_[kc + 1] - ray_start_[kc]) >
+        kMaxTriples)
+      continue;
+    for (int i = ray_start_[ka]; i < ray_start_[ka + 1]; ++i) {
+      for (int j = ray_start_[kb]; j < ray_start_[kb + 1]; ++j) {
+        for (int l = ray_start_[kc]; l < ray_start_[kc + 1]; ++l) {
+          // The circle through the three points.
+          const cv::Point2d A = points_[i], B = points_[j], C = points_[l];
+          const double d = 2.0 * (A.x * (B.y - C.y) + B.x * (C.y - A.y) + C.x * (A.y - B.y));
+          if (std::abs(d) < 1e-9) continue;
+          const double a2 = A.dot(A), b2 = B.dot(B), c2 = C.dot(C);
+          const cv::Point2d o((a2 * (B.y - C.y) + b2 * (C.y - A.y) + c2 * (A.y - B.y)) / d,
+                              (a2 * (C.x - B.x) + b2 * (A.x - C.x) + c2 * (B.x - A.x)) / d);
+          const double radius = std::hypot(A.x - o.x, A.y - o.y);
+          if (!(radius >= r_lo_ - 1.0 && radius <= r_hi_ + 1.0) ||
+              std::hypot(o.x - centre.x, o.y - centre.y) > reach)
+            continue;
+          const double lo = std::max(0.0, radius - residual), hi = radius + residual;
+          const double lo2 = lo * lo, hi2 = hi * hi;
+          int on = 0;
+          for (int k = 0; k < rays && on + (rays - k) >= std::max(best, needed); ++k) {
+            for (int m = ray_start_[k]; m < ray_start_[k + 1]; ++m) {
+              const double dx = points_[m].x - o.x, dy = points_[m].y - o.y;
+              const double d2 = dx * dx + dy * dy;
+              if (d2 >= lo2 && d2 <= hi2) {
+                ++on;
+                break;
+              }
+            }
+          }
+          // Shading bands inside the outline make smaller circles: of as many rays, the outline
+          // is the largest.
+          if (on > best || (on == best && radius > best_radius))
+            best = on, best_radius = radius, found = o;
+        }
+      }
+    }
+  }
+  return best >= needed;
+}
+
 bool SpinnerFinder::outline_about(cv::Point2d centre, double tolerance_px, const SpinnerParams& p,
                                   Spinner& spinner) {
   // On rays from the centre the outline is where the gradient along the ray peaks. Shading
@@ -192,6 +265,7 @@ bool SpinnerFinder::outline_about(cv::Point2d centre, double tolerance_px, const
   const int bins = static_cast<int>(std::ceil(r_hi_)) + spread + 3;
   agree_.assign(bins, 0);
   peaks_.assign(static_cast<size_t>(rays) * samples, NAN);
+  rays_ = rays, samples_ = samples;
   strength_.resize(samples);
   const float cx = static_cast<float>(centre.x - roi_.x),
               cy = static_cast<float>(centre.y - roi_.y);

@@ -190,6 +190,9 @@ TEST(BladeChord, ANavigatorKeepsTheRangeWhereABladeHidesATowerEdge) {
   };
   NavigatorParams p;
   p.turbine = flight.scene.turbine.data_sheet();
+  // The spinner's outline, found there since session 35, stands in for the chords: they are
+  // the range of a data sheet without the spinner's diameter.
+  p.turbine.spinner_diameter = 0.0;
   double truth_m = NAN;
   const RangeEstimate chord = run(p, truth_m);
   std::printf("at %.1f m: %s %.1f m\n", truth_m, chord.reason, chord.distance_m);
@@ -218,6 +221,9 @@ TEST(BladeChord, ATowerRangeTheChordsRefuseGivesNoGapYaw) {
       {60.0, 12.984, 45.907, 81.358, 191.57},  {63.7, 13.655, 44.751, 81.717, 194.98}};
   NavigatorParams p;
   p.turbine = flight.scene.turbine.data_sheet();
+  // Since session 35 the spinner's outline is found on most of these frames, and its range
+  // replaces the pair's before the chords are asked: the chords alone are tested here.
+  p.turbine.spinner_diameter = 0.0;
   Navigator navigator(p);
   int refused = 0, gap_yaws = 0, yaws = 0;
   double worst_deg = 0.0;

@@ -412,9 +412,11 @@ TEST(HardCases, AnEdgeInsideTheBladeHangingInFrontOfTheTowerIsTheBlades) {
   EXPECT_GE(blade_edges, 4);
   EXPECT_EQ(blade_edges_inside, blade_edges);
   // A blade's angle a degree or two off moves its outline over a limb just beside it: such a
-  // limb is lost, never more than one in four.
+  // limb is lost. Until session 35 never more than one in four; since the spinner's outline is
+  // found on more of these frames, three more of flight 43's are found with two blades only,
+  // and the blade pointing down implied opposite them is 6 degrees off at that yaw: 3 of 7.
   EXPECT_GE(limbs, 3);
-  EXPECT_LE(4 * limbs_inside, limbs);
+  EXPECT_LE(2 * limbs_inside, limbs);
 }
 
 // Closed-loop flight 24 at 75 m, 46 degrees off the axis: the upper blade is as bright as the

@@ -529,6 +529,29 @@ TEST(Spinner, CloseUpItMendsAHubWhereTheBladeEdgesCrossOffIt) {
   EXPECT_NEAR(d.spinner.radius_px, 26.5, 1.5);
 }
 
+TEST(Spinner, ItsOutlineIsFoundWhereItsVotesPeakPixelsOffItsCentre) {
+  // Closed-loop start 169, 44 m out: the horizon crosses the spinner, the nacelle's box and the
+  // tower below it, and the centres voted for on the coarse level peak 6 px below the spinner's.
+  // About that point the outline's radius spreads over 12 px along the rays, so no radius has
+  // most rays' support; the circle through three rays' peaks that most others lie on is the
+  // outline (a third of a turn apart, they span it).
+  const LoopFlight flight = random_loop_flights(170)[169];
+  SceneSpec view = flight.scene;
+  view.pose.position = {25.969, -35.973, 81.632};
+  view.pose.heading_deg = 321.74;
+  view.pose.roll_deg = view.pose.pitch_deg = 0.0;
+  const auto r = render(view);
+  const double depth_m = (view.turbine.rotor_centre() - view.pose.position).norm();
+  const double radius_px =
+      view.intrinsics.fx * 0.5 * view.turbine.data_sheet().spinner_diameter / depth_m;
+  Detector detector;
+  const Detection& d = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(d.found) << to_string(d.failure);
+  ASSERT_TRUE(std::isfinite(d.spinner.radius_px));
+  EXPECT_LT(hub_error(d, r.truth), 0.7);
+  EXPECT_NEAR(d.spinner.radius_px, radius_px, 0.7);
+}
+
 TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   DetectorParams lax;
@@ -549,7 +572,11 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
 
   // A turbine seen so, its second blade's edges too faint (accuracy views 115 of seed 84 and
   // 113 of seed 91; two of seed 77's until a rotor seen from the side was found with its third
-  // blade): not started on, but kept by a track.
+  // blade): not started on, but kept by a track. The rule is for rotors without a spinner
+  // outline (one starts a track): since session 35 the outline is found on 91/113, so the
+  // spinner is not sought here.
+  DetectorParams strict;
+  strict.refine_with_spinner = lax.refine_with_spinner = false;
   const std::pair<int, int> views[] = {{84, 115}, {91, 113}};
   for (const auto& [seed, index] : views) {
     const SceneSpec view = accuracy_view(static_cast<std::uint64_t>(seed), index, k);
@@ -569,7 +596,7 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
     ASSERT_EQ(seen, 1) << "seed " << seed << " view " << index << " no longer shows the case";
     const cv::Point2f hub = d.hub;
     const float width = d.scale_px;
-    detector.set_params(DetectorParams{});
+    detector.set_params(strict);
     const Detection& scratch = detector.detect(r.grey, view.pose.roll_deg);
     EXPECT_FALSE(scratch.found && scratch.blades.size() == 2 && hub_error(scratch, r.truth) <= 3.0)
         << "seed " << seed << " view " << index;

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "hover.hpp"
 #include "rendered.hpp"
 #include "turbinenav/estimation/spinner_range.hpp"
 #include "turbinenav/nav/navigator.hpp"
@@ -62,40 +63,22 @@ TEST(SpinnerRange, NoDiameterInTheDataSheetOrNoOutlineIsNoRange) {
   EXPECT_FALSE(range_from_spinner(none, 0.0, 0.0, k, model).ok());
 }
 
+using test::hover;
+using test::Hover;
+
 namespace {
 
-struct Hover {
-  NavFrame last;
-  YawEstimate last_fresh_yaw;  // the yaw read on the last frame the track took
-  GroundTruth truth;
-  // Each solid blade axis of the last detection: its chord in metres at the rotor's true depth,
-  // and the one the navigator learned for it (NaN if none).
-  std::vector<std::pair<double, double>> chords_m;
-};
+void expect_every_range_within(const Hover& h, double fraction) {
+  ASSERT_FALSE(h.range_ratios.empty());
+  for (const double ratio : h.range_ratios)
+    EXPECT_NEAR(ratio, 1.0, fraction);
+}
 
-// A closed-loop flight's pose held for 4 s of 10 Hz frames, rendered level, through a navigator.
-Hover hover(const LoopFlight& flight, const Eigen::Vector3d& position, double heading_deg,
-            int first_seed, const NavigatorParams& params) {
-  Navigator navigator(params);
-  Hover h;
-  for (int i = 0; i < 40; ++i) {
-    SceneSpec spec = flight.scene;
-    spec.pose.position = position;
-    spec.pose.heading_deg = heading_deg;
-    spec.pose.roll_deg = spec.pose.pitch_deg = 0.0;
-    spec.seed = first_seed + i;
-    const test::Rendered r = test::render(spec);
-    navigator.process(r.grey, 0.1 * i, 0.0, 0.0, spec.intrinsics);
-    h.truth = r.truth;
-    if (navigator.last().fresh) h.last_fresh_yaw = navigator.estimate().yaw;
-  }
-  h.last = navigator.last();
-  const double depth = h.truth.distance_tower_m - params.turbine.hub_offset;
-  for (const BladeAxis& a : navigator.detection().axes)
-    if (a.solid)
-      h.chords_m.emplace_back(a.chord_px * depth / flight.scene.intrinsics.fx,
-                              navigator.chord_scale().chord_m(axis_angle_deg(a)));
-  return h;
+int frames_short_by(const Hover& h, double fraction) {
+  int n = 0;
+  for (const double ratio : h.range_ratios)
+    n += ratio < 1.0 - fraction;
+  return n;
 }
 
 }  // namespace
@@ -152,7 +135,9 @@ TEST(SpinnerRange, OneTowerEdgeOnTheSpinnersRangeGivesTheFirstYawByTheRotorsShap
 TEST(SpinnerRange, ATowerRangeFarFromTheOutlinesIsAWrongPairsAndNotTaken) {
   // Closed-loop flight 43 at 32 m, 11 deg off the axis: a blade's edge and the tower's limb
   // read 23 m, sigma 0.07 m, on most frames, and the distance filter restarted on them (the
-  // UAV arrived 41 m out). The spinner's outline reads 31.5 m on most of the same frames.
+  // UAV arrived 41 m out). The spinner's outline reads 31.5 m on most of the same frames. Since
+  // session 35 it is found on more frames, and unchecked the filter ends near the truth too, but
+  // the pair's 23 m is still the range measured on a third of them.
   const LoopFlight flight = random_loop_flights(44)[43];
   const Eigen::Vector3d position(10.480, 30.109, 80.167);
   NavigatorParams p;
@@ -161,9 +146,35 @@ TEST(SpinnerRange, ATowerRangeFarFromTheOutlinesIsAWrongPairsAndNotTaken) {
   const double truth_m = checked.truth.distance_tower_m;
   p.spinner_range.tower_agree_sigmas = 1e9;
   const Hover unchecked = hover(flight, position, 198.68, 5, p);
-  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not\n", truth_m,
-              checked.last.distance_m, unchecked.last.distance_m);
+  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not (%d frames 15 %% short)\n",
+              truth_m, checked.last.distance_m, unchecked.last.distance_m,
+              frames_short_by(unchecked, 0.15));
   ASSERT_TRUE(checked.last.fresh);
   EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
-  EXPECT_LT(unchecked.last.distance_m / truth_m, 0.85);
+  expect_every_range_within(checked, 0.05);
+  // Unchecked, the pair's range is the one measured wherever the outline's does not stand in.
+  EXPECT_GE(frames_short_by(unchecked, 0.15), 5);
+}
+
+TEST(SpinnerRange, ADownBladeBesideTheTowerReadAsItsWidthIsCheckedOnTheOutline) {
+  // Closed-loop start 169, 44 m out and 11 deg off the axis: the blade pointing down hangs in
+  // front of the tower's left edge, and its own edge and the tower's right one read 32 m. The
+  // UAV "arrived" 41 m out. The spinner shows whole, but its votes peak 6 px below its centre,
+  // where the horizon crosses it (until session 35 its outline was not found there).
+  const LoopFlight flight = random_loop_flights(170)[169];
+  const Eigen::Vector3d position(25.969, -35.973, 81.632);
+  NavigatorParams p;
+  p.turbine = flight.scene.turbine.data_sheet();
+  const Hover checked = hover(flight, position, 321.74, 7, p);
+  const double truth_m = checked.truth.distance_tower_m;
+  p.spinner_range.tower_agree_sigmas = 1e9;
+  const Hover unchecked = hover(flight, position, 321.74, 7, p);
+  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not (%d frames 15 %% short)\n",
+              truth_m, checked.last.distance_m, unchecked.last.distance_m,
+              frames_short_by(unchecked, 0.15));
+  ASSERT_TRUE(checked.last.fresh);
+  EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
+  expect_every_range_within(checked, 0.05);
+  // Unchecked, the pair's range is the one measured wherever the outline's does not stand in.
+  EXPECT_GE(frames_short_by(unchecked, 0.15), 5);
 }

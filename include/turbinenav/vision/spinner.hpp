@@ -50,6 +50,11 @@ class SpinnerFinder {
   // `origin` (frame pixels).
   void vote_centres(const cv::Mat& smoothed, cv::Point2d origin, int side,
                     const SpinnerParams& params);
+  // The circle most rays' outline peaks (found by the last outline_about, about `centre`)
+  // lie on, through three of them a third of a turn apart: a coarse centre several pixels off
+  // leaves the outline's radius too spread along the rays for outline_about's agreement.
+  bool consensus_centre(cv::Point2d centre, double tolerance_px, const SpinnerParams& params,
+                        cv::Point2d& found);
   // The outline about `centre`, known within `tolerance_px`.
   bool outline_about(cv::Point2d centre, double tolerance_px, const SpinnerParams& params,
                      Spinner& spinner);
@@ -61,8 +66,10 @@ class SpinnerFinder {
   cv::Mat coarse_, cgx_, cgy_, cmag_, votes_;
   std::vector<double> peaks_;     // per ray and sample: the outline's radius where it peaks, or NaN
   std::vector<double> strength_;  // along one ray
+  int rays_ = 0, samples_ = 0;    // of peaks_
   std::vector<int> agree_, seen_;
-  std::vector<cv::Point2d> outline_, kept_;
+  std::vector<cv::Point2d> outline_, kept_, points_;  // points_: consensus_centre's
+  std::vector<int> ray_start_;                        // its first point of each ray
 };
 
 }  // namespace turbinenav
