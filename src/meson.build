@@ -32,6 +32,7 @@ core_sources = files(
   'draw/canvas.cpp',
   'draw/overlay.cpp',
   'estimation/down_blade.cpp',
+  'estimation/edge_side.cpp',
   'estimation/estimator.cpp',
   'estimation/one_edge_yaw.cpp',
   'estimation/other_tower_edge.cpp',

@@ -26,6 +26,7 @@ unit_tests = {
   'estimation' : ['unit/test_estimation.cpp', ['Estimation', 'PaintContrast']],
   'rotor-shape' : ['unit/test_rotor_shape.cpp', ['RotorShape']],
   'spinner-range' : ['unit/test_spinner_range.cpp', ['SpinnerRange']],
+  'edge-side' : ['unit/test_edge_side.cpp', ['EdgeSide']],
   'track-start' : ['unit/test_track_start.cpp', ['TrackStart']],
   'tracking' : ['unit/test_tracking.cpp',
     ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],

@@ -61,16 +61,22 @@ void Navigator::hold(HeldEstimate& held, const ScalarFilter& filter, double time
 }
 
 void Navigator::read_yaw_from_one_edge(const Detection& d, double roll_deg, double pitch_deg,
-                                       const Intrinsics& work_camera) {
+                                       const Intrinsics& work_camera, const ChromaSource& chroma) {
   const TowerEdges& edges = estimate_.tower_edges;
   const Tower* tower = d.tower();
-  if (!tower || edges.left.ok() == edges.right.ok()) return;
-  // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`.
-  const int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
+  if (!tower || edges.left.ok() == edges.right.ok() || !held_range_.ok()) return;
+  // Of a pair the detector saw, the edge fitted is known; a single one is kept as `left`, and
+  // its side is the one its colours tell, if they do.
+  int side = !tower->two_edges ? 0 : edges.left.ok() ? +1 : -1;
   const EdgeLine& edge = edges.left.ok() ? edges.left : edges.right;
   const double middle_y = 0.5 * (edges.y_from + edges.y_to);
   // Inside the outline of the blade hanging in front of the tower an edge is the blade's.
   if (down_blade_span_at(middle_y, d, estimate_, roll_deg).contains(edge.x_at(middle_y))) return;
+  if (side == 0 && chroma)
+    side = tower_side_by_colour(
+        chroma(), edge, edges.y_from, edges.y_to,
+        params_.turbine.tower_top_width_px(work_camera.fx, held_range_.value()), params_.edge_side);
+  const bool side_by_colour = side != 0 && !tower->two_edges;
   const bool sided = estimate_.single_edge_as_left.ok() && estimate_.single_edge_as_right.ok();
   auto read = [&](double known_deg, double known_sigma_deg) {
     return relative_yaw_from_one_edge(
@@ -80,7 +86,11 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, double roll_deg, doub
         params_.one_edge_yaw);
   };
   YawEstimate y;
-  if (std::isfinite(yaw_.value())) {
+  if (side_by_colour) {
+    // The side known, the reading needs no yaw to choose it by: a yaw held on readings of the
+    // wrong side would keep choosing that side.
+    y = read(0.0, 180.0);
+  } else if (std::isfinite(yaw_.value())) {
     y = read(yaw_.value(), yaw_.sigma());
   } else if (estimate_.blade_count == 3) {
     // No yaw known yet: the rotor's shape on each side of the axis stands in for it, and the
@@ -309,7 +319,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
     last_held_range_time_s_ = time_s;
   }
 
-  if (fresh && !estimate_.yaw.ok()) read_yaw_from_one_edge(d, roll_deg, pitch_deg, work_camera);
+  if (fresh && !estimate_.yaw.ok())
+    read_yaw_from_one_edge(d, roll_deg, pitch_deg, work_camera, work_chroma_source);
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_rotor_shape(d, roll_deg, pitch_deg, work_camera);
   yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
               std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);

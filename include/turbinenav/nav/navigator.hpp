@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "turbinenav/estimation/edge_side.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/estimation/one_edge_yaw.hpp"
 #include "turbinenav/estimation/paint_contrast.hpp"
@@ -57,6 +58,7 @@ struct NavigatorParams {
   // ranges while the track holds, gives the range.
   BladeChordScaleParams blade_chord;
   OneEdgeYawParams one_edge_yaw;
+  EdgeSideParams edge_side;          // a lone Hough edge's side, by colour
   SpinnerRangeParams spinner_range;  // where neither the tower nor the chords give a range
   // Where the rotor is seen without the tower, its shape gives |yaw| and the yaw filter its
   // sign, only where the filter is this many sigmas and degrees from 0 (the shape cannot
@@ -157,7 +159,7 @@ class Navigator {
   // Carries `filter`'s value on in `held` while the track holds (HeldEstimate).
   void hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change);
   void read_yaw_from_one_edge(const Detection& d, double roll_deg, double pitch_deg,
-                              const Intrinsics& work_camera);
+                              const Intrinsics& work_camera, const ChromaSource& chroma);
   void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
                                  const Intrinsics& work_camera);
   // The tower's range, where the spinner's outline reads one (`spinner`) far from it, is a wrong
