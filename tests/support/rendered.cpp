@@ -59,4 +59,13 @@ double hub_error(const Detection& d, const GroundTruth& truth) {
   return std::hypot(d.hub.x - truth.hub_px.x(), d.hub.y - truth.hub_px.y());
 }
 
+void add_noise(cv::Mat& img, double sigma) {
+  cv::Mat noise(img.size(), CV_16SC(img.channels()));
+  cv::randn(noise, 0, sigma);
+  cv::Mat out;
+  img.convertTo(out, CV_16SC(img.channels()));
+  out += noise;
+  out.convertTo(img, img.type());
+}
+
 }  // namespace turbinenav::test

@@ -33,4 +33,8 @@ SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k);
 // Pixel distance between the detection's hub and the truth (infinity if none).
 double hub_error(const Detection& d, const GroundTruth& truth);
 
+// Gaussian noise of `sigma` added to each channel of an 8-bit image (saturating), as a
+// sensor's; cv::randn's state decides it.
+void add_noise(cv::Mat& img, double sigma);
+
 }  // namespace turbinenav::test

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hover.hpp"
+#include "rendered.hpp"
 #include "turbinenav/estimation/edge_side.hpp"
 
 using namespace turbinenav;
@@ -14,12 +15,7 @@ namespace {
 cv::Mat tower_on(int left, int right, int u, int v) {
   cv::Mat chroma(120, 200, CV_8UC2, cv::Scalar(u, v));
   chroma(cv::Rect(left, 0, right - left, chroma.rows)).setTo(cv::Scalar(128, 128));
-  cv::Mat noise(chroma.size(), CV_16SC2);
-  cv::randn(noise, 0, 1.5);
-  cv::Mat out;
-  chroma.convertTo(out, CV_16SC2);
-  out += noise;
-  out.convertTo(chroma, CV_8UC2);
+  test::add_noise(chroma, 1.5);
   return chroma;
 }
 

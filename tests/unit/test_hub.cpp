@@ -462,12 +462,7 @@ cv::Mat spinner_view(cv::Point2d centre, double radius, bool spinner) {
     cv::ellipse(img, fixed(centre), cv::Size(fixed({radius, radius})), 0.0, 0.0, 180.0,
                 cv::Scalar(160), cv::FILLED, cv::LINE_AA, shift);
   }
-  cv::Mat noise(img.size(), CV_16S);
-  cv::randn(noise, 0, 2);
-  cv::Mat out;
-  img.convertTo(out, CV_16S);
-  out += noise;
-  out.convertTo(img, CV_8U);
+  test::add_noise(img, 2.0);
   cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
   return img;
 }

@@ -81,6 +81,27 @@ int frames_short_by(const Hover& h, double fraction) {
   return n;
 }
 
+// A start's pose where a wrong pair of edges reads the range short: checked on the spinner's
+// outline every range measured is within 5 %; unchecked the pair's is measured on some frames.
+void expect_a_wrong_pair_checked_on_the_outline(int start, const Eigen::Vector3d& position,
+                                                double heading_deg, int first_seed) {
+  const LoopFlight flight = random_loop_flights(start + 1)[start];
+  NavigatorParams p;
+  p.turbine = flight.scene.turbine.data_sheet();
+  const Hover checked = hover(flight, position, heading_deg, first_seed, p);
+  const double truth_m = checked.truth.distance_tower_m;
+  p.spinner_range.tower_agree_sigmas = 1e9;
+  const Hover unchecked = hover(flight, position, heading_deg, first_seed, p);
+  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not (%d frames 15 %% short)\n",
+              truth_m, checked.last.distance_m, unchecked.last.distance_m,
+              frames_short_by(unchecked, 0.15));
+  ASSERT_TRUE(checked.last.fresh);
+  EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
+  expect_every_range_within(checked, 0.05);
+  // Unchecked, the pair's range is the one measured wherever the outline's does not stand in.
+  EXPECT_GE(frames_short_by(unchecked, 0.15), 5);
+}
+
 }  // namespace
 
 TEST(SpinnerRange, ANavigatorHasARangeWhereTheBladePointingDownHidesTheTower) {
@@ -138,22 +159,7 @@ TEST(SpinnerRange, ATowerRangeFarFromTheOutlinesIsAWrongPairsAndNotTaken) {
   // UAV arrived 41 m out). The spinner's outline reads 31.5 m on most of the same frames. Since
   // session 35 it is found on more frames, and unchecked the filter ends near the truth too, but
   // the pair's 23 m is still the range measured on a third of them.
-  const LoopFlight flight = random_loop_flights(44)[43];
-  const Eigen::Vector3d position(10.480, 30.109, 80.167);
-  NavigatorParams p;
-  p.turbine = flight.scene.turbine.data_sheet();
-  const Hover checked = hover(flight, position, 198.68, 5, p);
-  const double truth_m = checked.truth.distance_tower_m;
-  p.spinner_range.tower_agree_sigmas = 1e9;
-  const Hover unchecked = hover(flight, position, 198.68, 5, p);
-  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not (%d frames 15 %% short)\n",
-              truth_m, checked.last.distance_m, unchecked.last.distance_m,
-              frames_short_by(unchecked, 0.15));
-  ASSERT_TRUE(checked.last.fresh);
-  EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
-  expect_every_range_within(checked, 0.05);
-  // Unchecked, the pair's range is the one measured wherever the outline's does not stand in.
-  EXPECT_GE(frames_short_by(unchecked, 0.15), 5);
+  expect_a_wrong_pair_checked_on_the_outline(43, {10.480, 30.109, 80.167}, 198.68, 5);
 }
 
 TEST(SpinnerRange, ADownBladeBesideTheTowerReadAsItsWidthIsCheckedOnTheOutline) {
@@ -161,20 +167,5 @@ TEST(SpinnerRange, ADownBladeBesideTheTowerReadAsItsWidthIsCheckedOnTheOutline) 
   // front of the tower's left edge, and its own edge and the tower's right one read 32 m. The
   // UAV "arrived" 41 m out. The spinner shows whole, but its votes peak 6 px below its centre,
   // where the horizon crosses it (until session 35 its outline was not found there).
-  const LoopFlight flight = random_loop_flights(170)[169];
-  const Eigen::Vector3d position(25.969, -35.973, 81.632);
-  NavigatorParams p;
-  p.turbine = flight.scene.turbine.data_sheet();
-  const Hover checked = hover(flight, position, 321.74, 7, p);
-  const double truth_m = checked.truth.distance_tower_m;
-  p.spinner_range.tower_agree_sigmas = 1e9;
-  const Hover unchecked = hover(flight, position, 321.74, 7, p);
-  std::printf("at %.1f m: %.2f m checked on the outline, %.2f m not (%d frames 15 %% short)\n",
-              truth_m, checked.last.distance_m, unchecked.last.distance_m,
-              frames_short_by(unchecked, 0.15));
-  ASSERT_TRUE(checked.last.fresh);
-  EXPECT_NEAR(checked.last.distance_m / truth_m, 1.0, 0.05);
-  expect_every_range_within(checked, 0.05);
-  // Unchecked, the pair's range is the one measured wherever the outline's does not stand in.
-  EXPECT_GE(frames_short_by(unchecked, 0.15), 5);
+  expect_a_wrong_pair_checked_on_the_outline(169, {25.969, -35.973, 81.632}, 321.74, 7);
 }
