@@ -1,9 +1,9 @@
 #include "turbinenav/estimation/edge_side.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
-#include <vector>
 
 namespace turbinenav {
 
@@ -16,7 +16,10 @@ int tower_side_by_colour(const cv::Mat& chroma, const EdgeLine& edge, double y_f
   const int last = std::min(chroma.rows - 1, static_cast<int>(std::floor(std::max(y_from, y_to))));
   const int near = static_cast<int>(std::lround(p.inset_px));
   const int far = std::max(near, static_cast<int>(std::lround(p.depth_widths * width_px)));
-  std::vector<int> sides[2];  // left of the edge, right of it
+  // Each side's chroma distances (L1 in U, V: 0 to 510) as a histogram, for its median.
+  constexpr int kDistances = 511;
+  std::array<int, kDistances> histogram[2] = {};  // left of the edge, right of it
+  int counts[2] = {0, 0};
   for (int y = first; y <= last; y += 2) {
     const cv::Vec2b* row = chroma.ptr<cv::Vec2b>(y);
     const int x = static_cast<int>(std::lround(edge.x_at(y)));
@@ -24,16 +27,18 @@ int tower_side_by_colour(const cv::Mat& chroma, const EdgeLine& edge, double y_f
       for (int d = near; d <= far; d += 2) {
         const int xx = s == 0 ? x - d : x + d;
         if (xx < 0 || xx >= chroma.cols) continue;
-        sides[s].push_back(std::abs(row[xx][0] - 128) + std::abs(row[xx][1] - 128));
+        ++histogram[s][std::abs(row[xx][0] - 128) + std::abs(row[xx][1] - 128)];
+        ++counts[s];
       }
     }
   }
-  if (sides[0].size() < 8 || sides[1].size() < 8) return 0;
+  if (counts[0] < 8 || counts[1] < 8) return 0;
   double median[2];
   for (int s = 0; s < 2; ++s) {
-    std::vector<int>& v = sides[s];
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    median[s] = v[v.size() / 2];
+    int below = 0, v = 0;
+    while (below + histogram[s][v] <= counts[s] / 2)
+      below += histogram[s][v++];
+    median[s] = v;
   }
   const int neutral = median[0] < median[1] ? 0 : 1;
   const double paint = median[neutral], background = median[1 - neutral];

@@ -95,12 +95,12 @@ bool SpinnerFinder::find(const cv::Mat& smoothed, cv::Rect window, cv::Point2f h
   std::fill(refined, refined + kCandidates, cv::Point2d(NAN, NAN));
   for (int i = 0; i < n; ++i) {
     Spinner coarse, s;
+    cv::Point2d centre;
     if (outline_about(candidates[i], loose, p, coarse))
-      refined[i] = cv::Point2d(coarse.centre);
-    else if (cv::Point2d centre; consensus_centre(candidates[i], loose, p, centre))
-      refined[i] = centre;
-    else
+      centre = cv::Point2d(coarse.centre);
+    else if (!consensus_centre(candidates[i], loose, p, centre))
       continue;
+    refined[i] = centre;
     // Peaks on one outline's votes bring it to the same centre.
     bool again = false;
     for (int j = 0; j < i; ++j)
@@ -174,8 +174,42 @@ void SpinnerFinder::vote_centres(const cv::Mat& smoothed, cv::Point2d origin, in
 }
 
 namespace {
+
 constexpr int kMaxTriples = 64;  // of peaks on three rays, tried as circles
+
+// The circle through three points; false if they are (nearly) on a line.
+bool circle_through(cv::Point2d a, cv::Point2d b, cv::Point2d c, cv::Point2d& centre,
+                    double& radius) {
+  const double d = 2.0 * (a.x * (b.y - c.y) + b.x * (c.y - a.y) + c.x * (a.y - b.y));
+  if (std::abs(d) < 1e-9) return false;
+  const double a2 = a.dot(a), b2 = b.dot(b), c2 = c.dot(c);
+  centre = cv::Point2d((a2 * (b.y - c.y) + b2 * (c.y - a.y) + c2 * (a.y - b.y)) / d,
+                       (a2 * (c.x - b.x) + b2 * (a.x - c.x) + c2 * (b.x - a.x)) / d);
+  radius = std::hypot(a.x - centre.x, a.y - centre.y);
+  return true;
+}
+
 }  // namespace
+
+int SpinnerFinder::rays_on_circle(cv::Point2d centre, double radius, double residual_px,
+                                  int enough) const {
+  const double lo = std::max(0.0, radius - residual_px), hi = radius + residual_px;
+  const double lo2 = lo * lo, hi2 = hi * hi;
+  const int rays = static_cast<int>(ray_start_.size()) - 1;
+  int on = 0;
+  // Stops once `enough` can no longer be reached.
+  for (int k = 0; k < rays && on + (rays - k) >= enough; ++k) {
+    for (int m = ray_start_[k]; m < ray_start_[k + 1]; ++m) {
+      const double dx = points_[m].x - centre.x, dy = points_[m].y - centre.y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= lo2 && d2 <= hi2) {
+        ++on;
+        break;
+      }
+    }
+  }
+  return on;
+}
 
 bool SpinnerFinder::consensus_centre(cv::Point2d centre, double tolerance_px,
                                      const SpinnerParams& p, cv::Point2d& found) {
@@ -193,51 +227,29 @@ bool SpinnerFinder::consensus_centre(cv::Point2d centre, double tolerance_px,
       if (std::isfinite(pk[m])) points_.emplace_back(centre.x + pk[m] * ux, centre.y + pk[m] * uy);
   }
   ray_start_[rays] = static_cast<int>(points_.size());
-  const double reach = 2.0 * tolerance_px, residual = p.max_residual_px;
   const int needed = static_cast<int>(std::ceil(p.min_support * rays));
   int best = 0;
   double best_radius = 0.0;
+  auto peaks_on = [&](int k) { return ray_start_[k + 1] - ray_start_[k]; };
   for (int a = 0; a < third; ++a) {
     const int ka = a, kb = a + third, kc = a + 2 * third;
     // Rays crossing many edges (a lattice, noise) add little but time: a few peaks each.
-    if ((ray_start_[ka + 1] - ray_start_[ka]) * (ray_start_[kb + 1] - ray_start_[kb]) *
-            (ray_start_[kc + 1] - ray_start_[kc]) >
-        kMaxTriples)
-      continue;
-    for (int i = ray_start_[ka]; i < ray_start_[ka + 1]; ++i) {
-      for (int j = ray_start_[kb]; j < ray_start_[kb + 1]; ++j) {
+    if (peaks_on(ka) * peaks_on(kb) * peaks_on(kc) > kMaxTriples) continue;
+    for (int i = ray_start_[ka]; i < ray_start_[ka + 1]; ++i)
+      for (int j = ray_start_[kb]; j < ray_start_[kb + 1]; ++j)
         for (int l = ray_start_[kc]; l < ray_start_[kc + 1]; ++l) {
-          // The circle through the three points.
-          const cv::Point2d A = points_[i], B = points_[j], C = points_[l];
-          const double d = 2.0 * (A.x * (B.y - C.y) + B.x * (C.y - A.y) + C.x * (A.y - B.y));
-          if (std::abs(d) < 1e-9) continue;
-          const double a2 = A.dot(A), b2 = B.dot(B), c2 = C.dot(C);
-          const cv::Point2d o((a2 * (B.y - C.y) + b2 * (C.y - A.y) + c2 * (A.y - B.y)) / d,
-                              (a2 * (C.x - B.x) + b2 * (A.x - C.x) + c2 * (B.x - A.x)) / d);
-          const double radius = std::hypot(A.x - o.x, A.y - o.y);
-          if (!(radius >= r_lo_ - 1.0 && radius <= r_hi_ + 1.0) ||
-              std::hypot(o.x - centre.x, o.y - centre.y) > reach)
+          cv::Point2d o;
+          double radius = 0.0;
+          if (!circle_through(points_[i], points_[j], points_[l], o, radius) ||
+              !(radius >= r_lo_ - 1.0 && radius <= r_hi_ + 1.0) ||
+              std::hypot(o.x - centre.x, o.y - centre.y) > 2.0 * tolerance_px)
             continue;
-          const double lo = std::max(0.0, radius - residual), hi = radius + residual;
-          const double lo2 = lo * lo, hi2 = hi * hi;
-          int on = 0;
-          for (int k = 0; k < rays && on + (rays - k) >= std::max(best, needed); ++k) {
-            for (int m = ray_start_[k]; m < ray_start_[k + 1]; ++m) {
-              const double dx = points_[m].x - o.x, dy = points_[m].y - o.y;
-              const double d2 = dx * dx + dy * dy;
-              if (d2 >= lo2 && d2 <= hi2) {
-                ++on;
-                break;
-              }
-            }
-          }
+          const int on = rays_on_circle(o, radius, p.max_residual_px, std::max(best, needed));
           // Shading bands inside the outline make smaller circles: of as many rays, the outline
           // is the largest.
           if (on > best || (on == best && radius > best_radius))
             best = on, best_radius = radius, found = o;
         }
-      }
-    }
   }
   return best >= needed;
 }

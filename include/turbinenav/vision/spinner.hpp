@@ -55,6 +55,9 @@ class SpinnerFinder {
   // leaves the outline's radius too spread along the rays for outline_about's agreement.
   bool consensus_centre(cv::Point2d centre, double tolerance_px, const SpinnerParams& params,
                         cv::Point2d& found);
+  // How many rays have a peak within `residual_px` of the circle; counting stops below
+  // `enough` once it cannot be reached.
+  int rays_on_circle(cv::Point2d centre, double radius, double residual_px, int enough) const;
   // The outline about `centre`, known within `tolerance_px`.
   bool outline_about(cv::Point2d centre, double tolerance_px, const SpinnerParams& params,
                      Spinner& spinner);
