@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
+
+#include "turbinenav/vision/chroma_distance.hpp"
 
 namespace turbinenav {
 
@@ -16,7 +17,8 @@ int tower_side_by_colour(const cv::Mat& chroma, const EdgeLine& edge, double y_f
   const int last = std::min(chroma.rows - 1, static_cast<int>(std::floor(std::max(y_from, y_to))));
   const int near = static_cast<int>(std::lround(p.inset_px));
   const int far = std::max(near, static_cast<int>(std::lround(p.depth_widths * width_px)));
-  // Each side's chroma distances (L1 in U, V: 0 to 510) as a histogram, for its median.
+  // Each side's chroma distances from neutral as a histogram, for its median.
+  const cv::Vec2b kNeutral(128, 128);
   constexpr int kDistances = 511;
   std::array<int, kDistances> histogram[2] = {};  // left of the edge, right of it
   int counts[2] = {0, 0};
@@ -27,7 +29,7 @@ int tower_side_by_colour(const cv::Mat& chroma, const EdgeLine& edge, double y_f
       for (int d = near; d <= far; d += 2) {
         const int xx = s == 0 ? x - d : x + d;
         if (xx < 0 || xx >= chroma.cols) continue;
-        ++histogram[s][std::abs(row[xx][0] - 128) + std::abs(row[xx][1] - 128)];
+        ++histogram[s][chroma_l1(row[xx], kNeutral)];
         ++counts[s];
       }
     }

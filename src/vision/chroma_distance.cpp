@@ -1,7 +1,5 @@
 #include "turbinenav/vision/chroma_distance.hpp"
 
-#include <cstdlib>
-
 #include <opencv2/imgproc.hpp>
 
 namespace turbinenav {
@@ -20,8 +18,7 @@ void chroma_distance(const cv::Mat& chroma, cv::Vec2b from, cv::Rect region, dou
     const cv::Vec2b* c = chroma.ptr<cv::Vec2b>(y);
     unsigned char* o = out.ptr<unsigned char>(y);
     for (int x = r.x; x < r.x + r.width; ++x)
-      o[x] = cv::saturate_cast<unsigned char>(
-          gain * (std::abs(c[x][0] - from[0]) + std::abs(c[x][1] - from[1])));
+      o[x] = cv::saturate_cast<unsigned char>(gain * chroma_l1(c[x], from));
   }
   if (blur_sigma > 0.0) {
     cv::Mat band = out(r);

@@ -7,9 +7,16 @@
 // sky there is no such step, and none is needed where the grey already shows one.
 #pragma once
 
+#include <cstdlib>
+
 #include <opencv2/core.hpp>
 
 namespace turbinenav {
+
+// The L1 distance in (U, V) between two pixels' colours: 0 to 510.
+inline int chroma_l1(const cv::Vec2b& colour, const cv::Vec2b& from) {
+  return std::abs(colour[0] - from[0]) + std::abs(colour[1] - from[1]);
+}
 
 // `chroma`: CV_8UC2 as a ChromaSource gives it (chroma_source.hpp). `out`: CV_8UC1 of its size,
 // `gain` times the L1 distance in (U, V) from `from` inside `region` (clipped to the image),
