@@ -7,11 +7,17 @@
  * #GstTurbineNavMeta as SET_POSITION_TARGET_LOCAL_NED (MAV_FRAME_BODY_OFFSET_NED,
  * type_mask 0x05C7: velocity and yaw rate) at `rate` set-points per second.
  *
- * It sends a hold (zero velocity) when the command is stale (no buffer within
- * `command-timeout`), when the meta has no tracked target, at EOS and when
- * pausing or stopping; with `require-guided` it commands nothing unless the
- * autopilot's heartbeat says GUIDED and armed. Buffers without the meta are
- * ignored (one warning).
+ * While turbinenav searches (task SEARCH, no tracked target) it sends the
+ * search's yaw rate with zero velocity: a turn in place, for at most
+ * `max-search-turns` full turns in a row. Past that it holds, posts a warning
+ * and a "mavlinksink-search" element message, and tells the ground station
+ * with a STATUSTEXT.
+ *
+ * It sends a hold (zero velocity and zero yaw rate) when the command is stale
+ * (no buffer within `command-timeout`), when the meta has no tracked target
+ * outside SEARCH, at EOS and when pausing or stopping; with `require-guided` it
+ * commands nothing unless the autopilot's heartbeat says GUIDED and armed.
+ * Buffers without the meta are ignored (one warning).
  *
  * The device (a serial port, or `udp://HOST:PORT` for SITL and simulators) has
  * a thread of its own: rendering never waits on it. A device that vanishes is
@@ -28,9 +34,10 @@
  * gst-launch-1.0 v4l2src ! videoconvert ! turbinenav ! mavlinksink device=/dev/ttyAMA0 baud=921600
  * ]| On the UAV, to the flight controller's telemetry port.
  * |[
- * gst-launch-1.0 turbinesrc sim=true port=14560 ! turbinenav ! \
+ * gst-launch-1.0 turbinesrc sim=true port=14560 start-heading=180 ! turbinenav ! \
  *     mavlinksink device=udp://127.0.0.1:14560
- * ]| The loop closed with the simulated vehicle.
+ * ]| The loop closed with the simulated vehicle, the turbine behind it at the start: SEARCH
+ * turns it round.
  */
 #include "gstmavlinksink.h"
 
@@ -98,8 +105,12 @@ const FieldSpec<SinkSettings, double> kDoubles[] = {
      FIELD(double, session.max_lateral)},
     {"max-vertical", "Largest vertical speed sent (m/s)", 0.0, 10.0,
      FIELD(double, session.max_vertical)},
-    {"max-yaw-rate", "Largest yaw rate sent (deg/s)", 0.0, 180.0,
+    {"max-yaw-rate", "Largest yaw rate sent, the search's too (deg/s)", 0.0, 180.0,
      FIELD(double, session.max_yaw_rate)},
+    {"max-search-turns",
+     "SEARCH turns the UAV in place at most this many full turns in a row, then holds and warns "
+     "(0: SEARCH never turns)",
+     0.0, 100.0, FIELD(double, session.max_search_turns)},
     {"attitude-rate", "Attitude events sent upstream per second, at most", 1.0, 200.0,
      FIELD(double, attitude_rate_hz)},
 };
@@ -194,6 +205,19 @@ static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now
                                   gst_structure_new("mavlinksink-text", "severity", G_TYPE_UINT,
                                                     static_cast<guint>(e.severity), "text",
                                                     G_TYPE_STRING, e.text.c_str(), NULL)));
+      break;
+    case SessionEvent::Kind::kSearchExhausted:
+      GST_ELEMENT_WARNING(
+          self, STREAM, FAILED,
+          ("Searched %.1f full turns without finding a turbine; holding.", e.search_turns),
+          ("no tracked target since the search began; the UAV holds until one is "
+           "tracked (max-search-turns)"));
+      gst_element_post_message(
+          GST_ELEMENT(self),
+          gst_message_new_element(
+              GST_OBJECT(self),
+              gst_structure_new("mavlinksink-search", "state", G_TYPE_STRING, "exhausted", "turns",
+                                G_TYPE_DOUBLE, e.search_turns, NULL)));
       break;
     case SessionEvent::Kind::kCommandAck:
       gst_element_post_message(
@@ -373,6 +397,7 @@ static GstFlowReturn gst_mavlink_sink_render(GstBaseSink* sink, GstBuffer* buffe
   VisionCommand c;
   c.time_s = now_s();
   c.tracked = (m->flags & GST_TURBINE_NAV_FLAG_TRACKING) != 0;
+  c.searching = m->task == GST_TURBINE_NAV_TASK_SEARCH;
   c.forward = m->cmd_forward;
   c.right = m->cmd_right;
   c.down = m->cmd_down;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "turbinenav/angles.hpp"
 
@@ -44,29 +45,33 @@ bool AutopilotSession::guided_and_armed(double now_s) const {
   return autopilot_alive(now_s) && have_mode_ && armed_ && custom_mode_ == kCopterModeGuided;
 }
 
-void AutopilotSession::encode_setpoint(const VisionCommand* motion, double now_s,
-                                       std::vector<std::uint8_t>& out) {
+SetpointKind AutopilotSession::send_setpoint(SetpointKind kind, const VisionCommand& c,
+                                             double now_s, std::vector<std::uint8_t>& out) {
   SetPositionTargetLocalNed sp;
   sp.time_boot_ms = static_cast<std::uint32_t>(std::max(0.0, (now_s - boot_s_) * 1000.0));
   sp.target_system = params_.target_system;
   sp.target_component = params_.target_component;
   sp.coordinate_frame = kFrameBodyOffsetNed;
   sp.type_mask = kTypeMaskVelocityYawRate;
-  if (motion) {
-    sp.vx = static_cast<float>(clamp_abs(motion->forward, params_.max_forward));
-    sp.vy = static_cast<float>(clamp_abs(motion->right, params_.max_lateral));
-    sp.vz = static_cast<float>(clamp_abs(motion->down, params_.max_vertical));
-    sp.yaw_rate = static_cast<float>(deg2rad(clamp_abs(motion->yaw_rate, params_.max_yaw_rate)));
-    ++motion_;
-  } else {
-    ++holds_;
+  if (kind == SetpointKind::kMotion) {
+    sp.vx = static_cast<float>(clamp_abs(c.forward, params_.max_forward));
+    sp.vy = static_cast<float>(clamp_abs(c.right, params_.max_lateral));
+    sp.vz = static_cast<float>(clamp_abs(c.down, params_.max_vertical));
   }
+  if (kind != SetpointKind::kHold)
+    sp.yaw_rate = static_cast<float>(deg2rad(clamp_abs(c.yaw_rate, params_.max_yaw_rate)));
+  ++(kind == SetpointKind::kMotion ? motion_ : kind == SetpointKind::kTurn ? turns_ : holds_);
   encoder_.encode(sp, out);
+  return kind;
+}
+
+SetpointKind AutopilotSession::encode_hold(double now_s, std::vector<std::uint8_t>& out) {
+  return send_setpoint(SetpointKind::kHold, VisionCommand{}, now_s, out);
 }
 
 void AutopilotSession::send_hold(double now_s, std::vector<std::uint8_t>& out) {
   if (boot_s_ < 0.0) boot_s_ = now_s;
-  encode_setpoint(nullptr, now_s, out);
+  encode_hold(now_s, out);
 }
 
 SetpointKind AutopilotSession::tick(double now_s, std::vector<std::uint8_t>& out) {
@@ -87,19 +92,44 @@ SetpointKind AutopilotSession::tick(double now_s, std::vector<std::uint8_t>& out
   // Heard once, then silent: the link may still carry what we send, but nothing
   // says what the UAV is doing: only holds (ignored outside GUIDED).
   const bool lost = last_heartbeat_s_ >= 0.0 && !autopilot_alive(now_s);
-  if (lost) {
-    encode_setpoint(nullptr, now_s, out);
-    return SetpointKind::kHold;
-  }
+  if (lost) return encode_hold(now_s, out);
   // Not GUIDED and armed: the pilot has the UAV; say nothing that could move it.
   if (params_.require_guided && !guided_and_armed(now_s)) return SetpointKind::kNone;
   const bool fresh = command_.time_s >= 0.0 && now_s - command_.time_s <= params_.command_timeout_s;
   if (fresh && command_.tracked) {
-    encode_setpoint(&command_, now_s, out);
-    return SetpointKind::kMotion;
+    search_deg_ = 0.0, last_turn_s_ = -1.0, search_exhausted_ = false;
+    return send_setpoint(SetpointKind::kMotion, command_, now_s, out);
   }
-  encode_setpoint(nullptr, now_s, out);
-  return SetpointKind::kHold;
+  if (fresh && command_.searching) return search_turn(now_s, out);
+  last_turn_s_ = -1.0;
+  return encode_hold(now_s, out);
+}
+
+SetpointKind AutopilotSession::search_turn(double now_s, std::vector<std::uint8_t>& out) {
+  const double rate = clamp_abs(command_.yaw_rate, params_.max_yaw_rate);
+  // What the last turn set-point turned, counted up to now; a gap of holds in between turned
+  // nothing, so no more than one set-point period of it counts.
+  const double period = 1.0 / std::max(0.1, params_.rate_hz);
+  if (last_turn_s_ >= 0.0) search_deg_ += std::abs(rate) * std::min(now_s - last_turn_s_, period);
+  if (search_deg_ >= 360.0 * params_.max_search_turns) {
+    if (!search_exhausted_) {
+      search_exhausted_ = true;
+      SessionEvent e(SessionEvent::Kind::kSearchExhausted);
+      e.search_turns = search_turns();
+      events_.push_back(e);
+      StatusText t;
+      t.severity = 4;  // MAV_SEVERITY_WARNING: the ground station shows it to the pilot
+      char text[64];
+      std::snprintf(text, sizeof text, "turbinenav: no turbine in %.1f turns, holding",
+                    search_turns());
+      t.text = text;
+      encoder_.encode(t, out);
+    }
+    last_turn_s_ = -1.0;
+    return encode_hold(now_s, out);
+  }
+  last_turn_s_ = now_s;
+  return send_setpoint(SetpointKind::kTurn, command_, now_s, out);
 }
 
 void AutopilotSession::check_heartbeat(double now_s) {

@@ -35,7 +35,7 @@ Command Guidance::step(const GuidanceInput& in) {
   Command cmd;
   if (!in.track_valid || !std::isfinite(in.hub_x) || in.focal_px <= 0.0) {
     task_ = Task::kSearch;
-    cmd.yaw_rate = p.search_yaw_rate * last_side_;
+    cmd.yaw_rate = std::min(p.search_yaw_rate, p.max_yaw_rate) * last_side_;
     return cmd;
   }
   // How far a held range, held_sigmas shorter, is still beyond the desired distance (NaN when

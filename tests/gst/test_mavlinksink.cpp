@@ -205,7 +205,7 @@ class SinkPipeline {
   GstStateChangeReturn play() { return gst_element_set_state(pipeline_, GST_STATE_PLAYING); }
   GstElement* src() const { return src_; }
 
-  void push(bool with_meta = true, bool tracked = true) {
+  void push(bool with_meta = true, bool tracked = true, bool searching = false) {
     GstBuffer* buf = gst_buffer_new_allocate(nullptr, 256, nullptr);
     gst_buffer_memset(buf, 0, 0, 256);
     GST_BUFFER_PTS(buf) = pts_;
@@ -214,11 +214,11 @@ class SinkPipeline {
     if (with_meta) {
       GstTurbineNavMeta* m = gst_buffer_add_turbine_nav_meta(buf);
       m->flags = tracked ? (GST_TURBINE_NAV_FLAG_TRACKING | GST_TURBINE_NAV_FLAG_FRESH) : 0;
-      m->task = GST_TURBINE_NAV_TASK_T3;
-      m->cmd_forward = 1.0;
-      m->cmd_right = -0.5;
-      m->cmd_down = 0.25;
-      m->cmd_yaw_rate = 10.0;
+      m->task = searching ? GST_TURBINE_NAV_TASK_SEARCH : GST_TURBINE_NAV_TASK_T3;
+      m->cmd_forward = searching ? 0.0 : 1.0;
+      m->cmd_right = searching ? 0.0 : -0.5;
+      m->cmd_down = searching ? 0.0 : 0.25;
+      m->cmd_yaw_rate = searching ? 12.0 : 10.0;
     }
     gst_app_src_push_buffer(GST_APP_SRC(src_), buf);
   }
@@ -227,6 +227,14 @@ class SinkPipeline {
     const double end = now_s() + seconds;
     while (now_s() < end) {
       push(with_meta, tracked);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  // turbinenav searching, as it does with no target tracked: a turn of 12 deg/s, at 20 Hz.
+  void search(double seconds) {
+    const double end = now_s() + seconds;
+    while (now_s() < end) {
+      push(true, false, true);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
@@ -382,6 +390,48 @@ TEST(MavlinkSink, UntrackedTargetIsAHold) {
   ASSERT_GE(sp.size(), 5u);
   for (const auto& x : sp)
     EXPECT_EQ(x.vx, 0.0f);
+}
+
+TEST(MavlinkSink, SearchTurnsTheUavInPlace) {
+  const std::string dev = link_path("ap-search");
+  PtyAutopilot ap(dev);
+  SinkPipeline p("device=" + dev + " require-guided=true");
+  ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
+  p.search(2.0);
+  const auto sp = setpoints(ap.received());
+  ASSERT_GE(sp.size(), 10u);
+  int turns = 0;
+  for (const auto& x : sp) {
+    EXPECT_EQ(x.vx, 0.0f);
+    EXPECT_EQ(x.vy, 0.0f);
+    EXPECT_EQ(x.vz, 0.0f);
+    turns += std::abs(x.yaw_rate - static_cast<float>(deg2rad(12.0))) < 1e-6f;
+  }
+  // All but a first set-point sent before the first buffer arrived.
+  EXPECT_GE(turns, static_cast<int>(sp.size()) - 1);
+}
+
+TEST(MavlinkSink, ASearchPastItsTurnsHoldsWithAWarningAndAText) {
+  const std::string dev = link_path("ap-search-limit");
+  PtyAutopilot ap(dev);
+  // 0.05 turns: 18 deg, 1.5 s at 12 deg/s.
+  SinkPipeline p("device=" + dev + " max-search-turns=0.05");
+  ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
+  p.search(3.5);
+  const auto received = ap.received();
+  const auto sp = setpoints(received);
+  ASSERT_GE(sp.size(), 25u);
+  int turns = 0;
+  for (const auto& x : sp)
+    turns += x.yaw_rate != 0.0f;
+  EXPECT_GE(turns, 12);
+  EXPECT_LE(turns, 18);
+  EXPECT_EQ(sp.back().yaw_rate, 0.0f);
+  EXPECT_EQ(count(received, StatusText::kId), 1);
+  auto msgs = p.messages();
+  EXPECT_TRUE(has_message(msgs, GST_MESSAGE_WARNING, "without finding a turbine"));
+  EXPECT_TRUE(has_message(msgs, GST_MESSAGE_ELEMENT, "mavlinksink-search"));
+  unref_all(msgs);
 }
 
 TEST(MavlinkSink, RequireGuidedIsRespected) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "turbinenav/autopilot/session.hpp"
 #include "turbinenav/mavlink/codec.hpp"
 
 using namespace turbinenav::mavlink;
@@ -185,4 +186,53 @@ TEST_F(NodeMavlink, OurParserReadsWhatNodeMavlinkEncodes) {
       EXPECT_EQ(fr.signature_ok, sign);
     }
   }
+}
+
+TEST_F(NodeMavlink, DecodesTheSessionsSearchTurnsAndItsGiveUp) {
+  // The session as mavlinksink runs it, told to search for 0.1 turn (36 deg, 3 s at 12 deg/s),
+  // and fed SEARCH's command for 5 s, no autopilot required.
+  turbinenav::SessionParams params;
+  params.require_guided = false;
+  params.max_search_turns = 0.1;
+  turbinenav::AutopilotSession session(params);
+  std::vector<std::uint8_t> bytes;
+  for (double t = 0.0; t < 5.0 - 1e-9; t += 0.05) {
+    turbinenav::VisionCommand c;
+    c.time_s = t;
+    c.searching = true;
+    c.yaw_rate = 12.0;
+    c.forward = 1.0;  // never sent in a search
+    session.set_command(c);
+    session.tick(t, bytes);
+  }
+  const std::string path = temp("session-search.bin");
+  write(path, bytes);
+  const auto lines = node("decode.cjs", path);
+  ASSERT_GE(lines.size(), 50u);
+  int turns = 0, holds = 0, texts = 0;
+  for (const std::string& l : lines) {
+    SCOPED_TRACE(l);
+    if (number(l, "msgid") == 84) {
+      EXPECT_EQ(number(l, "type_mask"), 0x05C7);
+      EXPECT_FLOAT_EQ(number(l, "vx"), 0.0f);
+      EXPECT_FLOAT_EQ(number(l, "vy"), 0.0f);
+      EXPECT_FLOAT_EQ(number(l, "vz"), 0.0f);
+      const double yaw_rate = number(l, "yaw_rate");
+      if (yaw_rate == 0.0) {
+        ++holds;
+      } else {
+        EXPECT_NEAR(yaw_rate, 12.0 * M_PI / 180.0, 1e-6);
+        EXPECT_EQ(holds, 0) << "a turn after the search gave up";
+        ++turns;
+      }
+    } else if (number(l, "msgid") == 253) {
+      ++texts;
+      EXPECT_EQ(number(l, "severity"), 4);
+      EXPECT_NE(l.find("no turbine in 0.1 turns"), std::string::npos);
+    }
+  }
+  EXPECT_NEAR(turns, 30, 2);
+  EXPECT_GE(holds, 15);
+  EXPECT_EQ(texts, 1);
+  EXPECT_EQ(number(lines.back(), "invalid"), 0);
 }

@@ -1,6 +1,6 @@
 // The rules of what goes to the autopilot, with a simulated clock: rates,
-// holds on stale or untracked vision, GUIDED and armed required, clamps, the
-// autopilot's heartbeat lost.
+// holds on stale or untracked vision, a search's turn in place and its bound,
+// GUIDED and armed required, clamps, the autopilot's heartbeat lost.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,6 +70,40 @@ VisionCommand moving(double t) {
   c.down = 0.2;
   c.yaw_rate = 10.0;
   return c;
+}
+
+// What turbinenav's SEARCH asks for: a turn, no target tracked.
+VisionCommand searching(double t, double yaw_rate = 12.0) {
+  VisionCommand c;
+  c.time_s = t;
+  c.searching = true;
+  c.yaw_rate = yaw_rate;
+  return c;
+}
+
+// Feeds `command(t)` every 0.1 s from t0 to t1, the autopilot GUIDED, armed and talking.
+template <typename CommandAt>
+void feed(AutopilotSession& s, Autopilot& ap, double t0, double t1, CommandAt command) {
+  for (double t = t0; t < t1 - 1e-9; t += 0.1) {
+    s.set_command(command(t));
+    run(s, ap, t, t + 0.1);
+  }
+}
+
+int count_where(const std::vector<SetPositionTargetLocalNed>& sp,
+                bool (*pred)(const SetPositionTargetLocalNed&)) {
+  int n = 0;
+  for (const auto& x : sp)
+    n += pred(x);
+  return n;
+}
+
+bool is_turn(const SetPositionTargetLocalNed& x) {
+  return x.vx == 0.0f && x.vy == 0.0f && x.vz == 0.0f && x.yaw_rate != 0.0f;
+}
+
+bool is_hold(const SetPositionTargetLocalNed& x) {
+  return x.vx == 0.0f && x.vy == 0.0f && x.vz == 0.0f && x.yaw_rate == 0.0f;
 }
 
 }  // namespace
@@ -229,4 +263,127 @@ TEST(AutopilotSession, AttitudeTextsAndAcksBecomeEvents) {
   EXPECT_EQ(e[1].text, "PreArm: GPS");
   EXPECT_EQ(e[2].command, 400);
   EXPECT_EQ(e[2].result, 4);
+}
+
+TEST(AutopilotSession, SearchIsATurnInPlaceAtItsYawRate) {
+  AutopilotSession s({});
+  Autopilot ap;
+  VisionCommand c = searching(0.0, -12.0);
+  c.forward = 2.0, c.right = 1.0, c.down = -0.5;  // a search never translates, whatever it says
+  feed(s, ap, 0.0, 5.0, [&](double t) {
+    c.time_s = t;
+    return c;
+  });
+  const auto sp = ap.setpoints();
+  ASSERT_GE(sp.size(), 45u);
+  for (const auto& x : sp) {
+    EXPECT_EQ(x.vx, 0.0f);
+    EXPECT_EQ(x.vy, 0.0f);
+    EXPECT_EQ(x.vz, 0.0f);
+    EXPECT_EQ(x.type_mask, kTypeMaskVelocityYawRate);
+    EXPECT_NEAR(x.yaw_rate, -12.0 * kPi / 180.0, 1e-6);
+  }
+  EXPECT_EQ(s.turn_setpoints(), sp.size());
+  EXPECT_EQ(s.motion_setpoints(), 0u);
+}
+
+TEST(AutopilotSession, TheSearchsYawRateIsClampedToTheLimit) {
+  SessionParams p;
+  p.max_yaw_rate = 5.0;
+  AutopilotSession s(p);
+  Autopilot ap;
+  feed(s, ap, 0.0, 2.0, [](double t) { return searching(t, 40.0); });
+  ASSERT_FALSE(ap.setpoints().empty());
+  EXPECT_NEAR(ap.setpoints().back().yaw_rate, 5.0 * kPi / 180.0, 1e-6);
+}
+
+TEST(AutopilotSession, AStaleSearchIsAHoldWithZeroYawRate) {
+  AutopilotSession s({});
+  Autopilot ap;
+  feed(s, ap, 0.0, 2.0, [](double t) { return searching(t); });
+  ap.frames.clear();
+  run(s, ap, 2.0, 4.0);  // the vision stops at t = 1.9
+  const auto sp = ap.setpoints();
+  ASSERT_GE(sp.size(), 15u);
+  // Turns only until 1.9 + 0.5 s and one period; holds after, their yaw rate zero too.
+  EXPECT_LE(count_where(sp, is_turn), 7);
+  EXPECT_GE(count_where(sp, is_hold), 13);
+  EXPECT_TRUE(is_hold(sp.back()));
+}
+
+TEST(AutopilotSession, ASearchIsNotTurnedWithoutGuidedOrAfterTheHeartbeatIsLost) {
+  SessionParams p;
+  p.require_guided = true;
+  AutopilotSession s(p);
+  Autopilot ap;
+  for (double t = 0; t < 3.0; t += 0.1) {
+    s.set_command(searching(t));
+    run(s, ap, t, t + 0.1, 5 /* LOITER */, true);
+  }
+  EXPECT_TRUE(ap.setpoints().empty());
+  feed(s, ap, 3.0, 5.0, [](double t) { return searching(t); });
+  EXPECT_GE(count_where(ap.setpoints(), is_turn), 15);
+  ap.frames.clear();
+  for (double t = 5.0; t < 10.0; t += 0.1) {
+    s.set_command(searching(t));
+    run(s, ap, t, t + 0.1, kCopterModeGuided, true, false);
+  }
+  // Heard last at t = 4: lost at 7, holds from then on.
+  const auto sp = ap.setpoints();
+  ASSERT_GE(sp.size(), 40u);
+  EXPECT_TRUE(is_hold(sp.back()));
+  EXPECT_GE(count_where(sp, is_hold), 25);
+}
+
+TEST(AutopilotSession, ASearchHoldsAndSaysSoAfterItsTurns) {
+  SessionParams p;
+  p.max_search_turns = 0.5;  // 180 deg: 15 s at 12 deg/s
+  AutopilotSession s(p);
+  Autopilot ap;
+  feed(s, ap, 0.0, 25.0, [](double t) { return searching(t); });
+  const auto sp = ap.setpoints();
+  ASSERT_GE(sp.size(), 240u);
+  // 180 deg at 12 deg/s in set-points of 0.1 s: 150 turns, give or take the first.
+  EXPECT_NEAR(count_where(sp, is_turn), 150, 2);
+  EXPECT_TRUE(is_hold(sp.back()));
+  EXPECT_NEAR(s.search_turns(), 0.5, 0.01);
+  int exhausted = 0;
+  for (const SessionEvent& e : s.take_events())
+    if (e.kind == SessionEvent::Kind::kSearchExhausted) {
+      ++exhausted;
+      EXPECT_NEAR(e.search_turns, 0.5, 0.01);
+    }
+  EXPECT_EQ(exhausted, 1);
+  // The ground station is told, once.
+  int texts = 0;
+  for (const Frame& f : ap.frames)
+    if (f.msgid == StatusText::kId) {
+      ++texts;
+      EXPECT_NE(unpack_status_text(f.payload).text.find("no turbine"), std::string::npos);
+    }
+  EXPECT_EQ(texts, 1);
+}
+
+TEST(AutopilotSession, ATrackedTargetStartsTheSearchsCountAgain) {
+  SessionParams p;
+  p.max_search_turns = 0.5;
+  AutopilotSession s(p);
+  Autopilot ap;
+  feed(s, ap, 0.0, 20.0, [](double t) { return searching(t); });
+  ASSERT_TRUE(is_hold(ap.setpoints().back()));
+  feed(s, ap, 20.0, 21.0, [](double t) { return moving(t); });
+  EXPECT_EQ(s.search_turns(), 0.0);
+  ap.frames.clear();
+  feed(s, ap, 21.0, 26.0, [](double t) { return searching(t); });
+  EXPECT_GE(count_where(ap.setpoints(), is_turn), 45);
+}
+
+TEST(AutopilotSession, NoSearchTurnsAreSentWhereTheLimitIsZero) {
+  SessionParams p;
+  p.max_search_turns = 0.0;
+  AutopilotSession s(p);
+  Autopilot ap;
+  feed(s, ap, 0.0, 3.0, [](double t) { return searching(t); });
+  ASSERT_GE(ap.setpoints().size(), 25u);
+  EXPECT_EQ(count_where(ap.setpoints(), is_turn), 0);
 }

@@ -6,7 +6,11 @@
 //
 // The safety rules live here, so they are tested without a device:
 //   - a set-point moves the UAV only for a fresh command (younger than the
-//     timeout) with a tracked target; otherwise it is a hold (zero velocity);
+//     timeout) with a tracked target;
+//   - a fresh command to search (no target tracked) is a turn in place: its yaw
+//     rate with zero velocity, for at most max_search_turns full turns in a row,
+//     after which it holds and says so (a STATUSTEXT to the autopilot, an event);
+//   - anything else is a hold (zero velocity and zero yaw rate);
 //   - with require_guided, nothing is commanded unless the autopilot's last
 //     heartbeat (within the heartbeat timeout) says GUIDED and armed;
 //   - an autopilot heard once and then silent for the heartbeat timeout gets
@@ -34,6 +38,10 @@ struct SessionParams {
   bool require_guided = true;
   double max_forward = 3.0, max_lateral = 3.0, max_vertical = 1.5;  // m/s
   double max_yaw_rate = 30.0;                                       // deg/s
+  // SEARCH turns in place this many full turns at most without finding a target, then holds:
+  // two turns have shown everything around the UAV twice, and a third would only repeat them.
+  // 0: SEARCH never turns.
+  double max_search_turns = 2.0;
   std::optional<mavlink::SigningKey> signing_key;
 };
 
@@ -41,6 +49,8 @@ struct SessionParams {
 struct VisionCommand {
   double time_s = -1.0;  // when it arrived (the session's clock); < 0: never
   bool tracked = false;  // the meta had a tracked target
+  // The task was SEARCH: only the yaw rate is asked for, a turn in place to find the target.
+  bool searching = false;
   double forward = 0.0, right = 0.0, down = 0.0;  // m/s, body frame
   double yaw_rate = 0.0;                          // deg/s, > 0 turns right
 };
@@ -52,7 +62,8 @@ struct SessionEvent {
     kModeChanged,
     kAttitude,
     kStatusText,
-    kCommandAck
+    kCommandAck,
+    kSearchExhausted  // SEARCH turned max_search_turns without a target: holding
   };
   explicit SessionEvent(Kind k) : kind(k) {}
   Kind kind;
@@ -64,10 +75,12 @@ struct SessionEvent {
   std::uint8_t severity = 0;
   std::uint16_t command = 0;  // kCommandAck
   std::uint8_t result = 0;
+  double search_turns = 0.0;  // kSearchExhausted
 };
 
 // What went out in the last tick, for logs and tests.
-enum class SetpointKind { kNone, kMotion, kHold };
+// kTurn: zero velocity, the yaw rate of a search.
+enum class SetpointKind { kNone, kMotion, kTurn, kHold };
 
 class AutopilotSession {
  public:
@@ -96,9 +109,17 @@ class AutopilotSession {
   const mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
   std::uint64_t motion_setpoints() const { return motion_; }
   std::uint64_t hold_setpoints() const { return holds_; }
+  std::uint64_t turn_setpoints() const { return turns_; }
+  // How far SEARCH has turned since a target was last tracked, in full turns.
+  double search_turns() const { return search_deg_ / 360.0; }
 
  private:
-  void encode_setpoint(const VisionCommand* motion, double now_s, std::vector<std::uint8_t>& out);
+  // Encodes one set-point of `kind` from `c` (clamped; a hold ignores it) and counts it.
+  SetpointKind send_setpoint(SetpointKind kind, const VisionCommand& c, double now_s,
+                             std::vector<std::uint8_t>& out);
+  SetpointKind encode_hold(double now_s, std::vector<std::uint8_t>& out);
+  // The search's next turn set-point, or a hold once it has turned its limit.
+  SetpointKind search_turn(double now_s, std::vector<std::uint8_t>& out);
   void check_heartbeat(double now_s);
 
   SessionParams params_;
@@ -115,7 +136,10 @@ class AutopilotSession {
   bool armed_ = false;
   bool have_mode_ = false;
   std::deque<SessionEvent> events_;
-  std::uint64_t motion_ = 0, holds_ = 0;
+  std::uint64_t motion_ = 0, holds_ = 0, turns_ = 0;
+  // The search since a target was last tracked: degrees turned, when the last turn went out.
+  double search_deg_ = 0.0, last_turn_s_ = -1.0;
+  bool search_exhausted_ = false;
 };
 
 }  // namespace turbinenav
