@@ -1,6 +1,7 @@
 // One closed-loop flight in simulation, its log as CSV for plot_flight.py.
 //
-//   turbinenav-fly [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] [--log FILE]
+//   turbinenav-fly [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N]
+//                  [--search-turns N] [--log FILE]
 //   turbinenav-fly --flight N [--log FILE]     the closed-loop test's flight N, flown alone
 //
 // --trace prints the flight once a second (task, estimates against truth, command); --grey
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   std::string log_path = "out/fly/log.csv";
   int flight = -1;
   bool trace = false, grey_only = false;
+  LoopParams params;
   const std::map<std::string, std::function<void(const char*)>> options = {
       {"--distance", [&](const char* v) { start.distance_m = std::atof(v); }},
       {"--yaw", [&](const char* v) { start.yaw_deg = std::atof(v); }},
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
       {"--seed", [&](const char* v) { seed = std::strtoull(v, nullptr, 10); }},
       {"--flight", [&](const char* v) { flight = std::atoi(v); }},
       {"--log", [&](const char* v) { log_path = v; }},
+      {"--search-turns", [&](const char* v) { params.session.max_search_turns = std::atof(v); }},
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -44,7 +47,7 @@ int main(int argc, char** argv) {
     if (option == options.end() || i + 1 >= argc) {
       std::fprintf(stderr,
                    "usage: %s [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] "
-                   "[--flight N] [--trace] [--grey] [--log FILE]\n",
+                   "[--flight N] [--search-turns N] [--trace] [--grey] [--log FILE]\n",
                    argv[0]);
       return 2;
     }
@@ -60,7 +63,6 @@ int main(int argc, char** argv) {
     seed = f.seed;
   }
   const TurbineModel model = scene.turbine.data_sheet();
-  LoopParams params;
   params.colour = !grey_only;
   std::vector<LoopSample> log;
   const LoopResult r = run_closed_loop(scene, model, start, params, seed, &log);

@@ -129,10 +129,10 @@ test('node-mavlink', executable('test-node-mavlink', 'mavlink/test_node_mavlink.
     dependencies : [support_dep]),
   env : node_env, suite : 'mavlink', timeout : 120)
 
-# The closed loop through the elements, in real time (three flights one after the other, 3-6 min).
+# The closed loop through the elements, in real time (six flights one after the other, 6-12 min).
 test('pipeline-flights', find_program('sim/test_pipeline_flights.sh'),
   args : [flight.full_path(), meson.current_build_dir() / 'pipeline-flights'],
-  depends : [flight, gst_plugin], env : gst_script_env, suite : 'sim', timeout : 900,
+  depends : [flight, gst_plugin], env : gst_script_env, suite : 'sim', timeout : 1800,
   is_parallel : false, verbose : true)
 
 # memcheck over both elements in a pipeline (not under the sanitizers: they and valgrind exclude

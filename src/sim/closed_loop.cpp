@@ -8,6 +8,7 @@
 
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
+#include "turbinenav/sim/simulated_autopilot.hpp"
 #include "turbinenav/video/chroma.hpp"
 
 namespace turbinenav {
@@ -34,13 +35,47 @@ std::vector<LoopFlight> random_loop_flights(int count, std::uint64_t series_seed
   return flights;
 }
 
+namespace {
+
+// mavlinksink's I/O thread and turbinesrc's socket, on the simulation's clock: what the
+// autopilot says reaches the session, and the set-point the session schedules reaches the
+// autopilot, at `now_s`.
+SetpointKind exchange(SimulatedAutopilot& autopilot, AutopilotSession& session, double now_s,
+                      LoopResult& result) {
+  std::vector<std::uint8_t> bytes;
+  autopilot.emit(now_s, bytes);
+  session.receive(bytes.data(), bytes.size(), now_s);
+  bytes.clear();
+  const SetpointKind kind = session.tick(now_s, bytes);
+  autopilot.receive(bytes.data(), bytes.size(), now_s);
+  for (const SessionEvent& e : session.take_events())
+    if (e.kind == SessionEvent::Kind::kSearchExhausted) result.search_exhausted = true;
+  return kind;
+}
+
+// What mavlinksink reads off the meta the element made of `f`.
+VisionCommand vision_command(const NavFrame& f, double time_s) {
+  VisionCommand c;
+  c.time_s = time_s;
+  c.tracked = f.tracking();
+  c.searching = f.task == Task::kSearch;
+  c.forward = f.command.forward;
+  c.right = f.command.right;
+  c.down = f.command.down;
+  c.yaw_rate = f.command.yaw_rate;
+  return c;
+}
+
+}  // namespace
+
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
                            const LoopStart& start, const LoopParams& params, std::uint64_t seed,
                            std::vector<LoopSample>* log) {
   SceneSpec spec = scene;
   const Pose first = pose_facing_hub(spec.turbine, start.distance_m, start.yaw_deg, start.height_m,
                                      start.heading_offset_deg, 0.0, 0.0);
-  Vehicle vehicle(params.vehicle, first.position, first.heading_deg, seed);
+  SimulatedAutopilot autopilot(params.vehicle, first, seed);
+  AutopilotSession session(params.session);
   SceneRenderer renderer;
   NavigatorParams nav_params = params.navigator;
   nav_params.turbine = model;
@@ -54,7 +89,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
   double arrived_since = -1.0;
 
   for (double t = 0.0; t <= params.max_time_s; t += dt) {
-    spec.pose = vehicle.camera_pose();
+    spec.pose = autopilot.camera_pose();
     spec.seed = seed * 100003 + static_cast<std::uint64_t>(result.frames);
     renderer.render(spec, bgr, &truth);
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
@@ -64,21 +99,22 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
         chroma_from_bgr(bgr, chroma, yuv);
         return chroma;
       };
+    const Vehicle& vehicle = autopilot.vehicle();
     const NavFrame& f = navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg,
                                           spec.intrinsics, vehicle.yaw_rate_dps(), colour);
-    const Command cmd = f.command;
-    vehicle.command(t, cmd);
+    session.set_command(vision_command(f, t));
+    const SetpointKind sent_kind = exchange(autopilot, session, t, result);
 
     ++result.frames;
     result.detections += f.detected ? 1 : 0;
     result.min_blade_clearance_m =
         std::min(result.min_blade_clearance_m, blade_clearance(spec.turbine, vehicle.position()));
     if (log)
-      log->push_back({t, vehicle.position(), vehicle.heading_deg(), f.task, f.detected, f.fresh,
-                      f.distance_m, truth.distance_tower_m, f.yaw_deg, truth.yaw_deg, cmd,
-                      f.distance_measured_m, f.yaw_measured_deg, navigator.estimate().range.reason,
-                      navigator.estimate().yaw.source_name(),
-                      to_string(navigator.detection().failure)});
+      log->push_back(
+          {t, vehicle.position(), vehicle.heading_deg(), f.task, f.detected, f.fresh, f.distance_m,
+           truth.distance_tower_m, f.yaw_deg, truth.yaw_deg, f.command, autopilot.last_command(),
+           sent_kind, f.distance_measured_m, f.yaw_measured_deg, navigator.estimate().range.reason,
+           navigator.estimate().yaw.source_name(), to_string(navigator.detection().failure)});
     result.time_s = t;
     result.final_task = f.task;
     result.final_distance_m = truth.distance_tower_m;
@@ -92,8 +128,11 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     } else {
       arrived_since = -1.0;
     }
-    for (int s = 1; s <= substeps; ++s)
-      vehicle.step(t + dt * s / substeps, dt / substeps);
+    for (int s = 1; s <= substeps; ++s) {
+      const double now = t + dt * s / substeps;
+      autopilot.advance_to(now);
+      if (s < substeps) exchange(autopilot, session, now, result);
+    }
   }
   return result;
 }

@@ -40,11 +40,16 @@ void SimulatedAutopilot::receive(const std::uint8_t* data, std::size_t n, double
 }
 
 void SimulatedAutopilot::advance_to(double time_s) {
+  // Equal steps of at most 20 ms that end exactly at `time_s`: the vehicle's clock never drifts
+  // from the caller's by rounding, so a set-point sent at t takes effect at t + latency exactly.
   constexpr double kStep = 0.02;
-  while (time_s_ + 1e-9 < time_s) {
-    const double dt = std::min(kStep, time_s - time_s_);
-    time_s_ += dt;
-    vehicle_.step(time_s_, dt);
+  const double from = time_s_, span = time_s - from;
+  if (!(span > 1e-9)) return;
+  const int steps = static_cast<int>(std::ceil(span / kStep - 1e-6));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k == steps ? time_s : from + span * k / steps;
+    vehicle_.step(t, span / steps);
+    time_s_ = t;
   }
 }
 

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The loop closed in one pipeline (turbinesrc sim=true ! turbinenav ! mavlinksink over UDP),
 # from several seeded starts flown one after the other (real time: side by side on two cores
-# the frames come late and the flights stop being comparable). Every flight must stay farther
+# the frames come late and the flights stop being comparable). Three start with the turbine in
+# view, three with it beside or behind the UAV (the camera 90, 180 and -120 deg off the hub),
+# which only SEARCH's turn, sent by mavlinksink, can find. Every flight must stay farther
 # than 10 m from the blades, never command a translation without fresh vision, and write its
-# video, telemetry and trajectory; at least 2 of the 3 must end ARRIVED (held 3 s) at the
-# inspection point by the truth, within 3 m of the desired distance and 10 deg of the rotor axis. Issue 3's tighter target (1.5 m, 7 deg) is printed per flight (ON TARGET); the
-# in-process closed-loop test measures it over many starts. The flights run on the wall clock
-# (mavlinksink's rates and timeouts) and are not exactly repeatable.
+# video, telemetry and trajectory; at least 5 of the 6 must end ARRIVED (held 3 s) at the
+# inspection point by the truth, within 3 m of the desired distance and 10 deg of the rotor
+# axis, and every flight that starts facing away must turn and track the turbine. The tighter
+# target (1.5 m, 7 deg) is printed per flight (ON TARGET); the in-process closed-loop test
+# measures it over many starts. The flights run on the wall clock (mavlinksink's rates and
+# timeouts) and are not exactly repeatable.
 set -euo pipefail
 flight=$1 out=$2
 rm -rf "$out" && mkdir -p "$out"
@@ -15,6 +19,9 @@ starts=(
   "60 30 0 3"
   "70 -40 20 5"
   "50 45 -25 8"
+  "60 20 90 4"
+  "55 -15 180 6"
+  "65 25 -120 7"
 )
 failed=0
 arrived=0
@@ -42,12 +49,19 @@ for i in "${!starts[@]}"; do
   for f in flight.webm telemetry.jsonl trajectory.csv log.csv; do
     [ -s "$out/run$i/$f" ] || { echo "run $i: no $f"; failed=1; }
   done
+  if [ "${h#-}" -ge 90 ]; then
+    # Facing away: the first frame tracked comes after a turn of the vehicle's heading.
+    grep -q '"tracking": true' "$out/run$i/telemetry.jsonl" ||
+      { echo "run $i: never tracked the turbine"; failed=1; }
+    turned=$(awk -F, 'NR == 3 { h0 = $5 } NR > 3 { d = $5 - h0; if (d < 0) d = -d; if (d > 180) d = 360 - d;
+      if (d > max) max = d } END { printf "%.0f", max }' "$out/run$i/trajectory.csv")
+    echo "run $i: turned up to $turned deg from its first heading"
+    [ "$turned" -ge 45 ] || { echo "run $i: SEARCH never turned it"; failed=1; }
+  fi
   clearance=$(awk -F, 'NR > 2 && (min == "" || $9 < min) { min = $9 } END { print min }' "$out/run$i/trajectory.csv")
   awk -v c="$clearance" 'BEGIN { exit !(c > 10) }' || { echo "run $i: came within $clearance m of a blade"; failed=1; }
 done
 echo "pipeline flights: $arrived of ${#starts[@]} arrived at the inspection point"
-# Two of three must arrive. Session 4's vehicle holds its place against gusts as ArduCopter
-# does (session 3's drifted off in every hold, and two of its flights ended lost or chattering
-# at the goal): all three arrived, the second after 232 of its 240 s.
-[ "$arrived" -ge 2 ] || failed=1
+# One of the six may miss: they run on the wall clock on a shared machine.
+[ "$arrived" -ge $((${#starts[@]} - 1)) ] || failed=1
 exit $failed

@@ -1,5 +1,8 @@
 // The loop closed in one process, as it will be flown: render what the camera
-// sees -> recognise -> estimate -> track -> guide -> move the vehicle.
+// sees -> recognise -> estimate -> track -> guide -> the sink's session turns the
+// command into MAVLink set-points under its safety rules -> the simulated
+// autopilot flies them. The bytes are mavlinksink's and turbinesrc's; only the
+// link between them is a function call on the simulation's clock.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "turbinenav/autopilot/session.hpp"
 #include "turbinenav/estimation/turbine_model.hpp"
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/nav/navigator.hpp"
@@ -30,6 +34,7 @@ struct LoopParams {
   // Its turbine model is replaced by run_closed_loop's `model`, and commands_flown set: the
   // simulated vehicle flies every command.
   NavigatorParams navigator;
+  SessionParams session;  // mavlinksink's rules and limits
   VehicleParams vehicle;
 };
 
@@ -42,7 +47,9 @@ struct LoopSample {
   bool fresh;                          // the tracker accepted this frame's detection
   double distance_m, true_distance_m;  // filtered
   double yaw_deg, true_yaw_deg;
-  Command command;
+  Command command;  // what the navigator asked for
+  Command sent;     // what the vehicle was last sent, after the session's rules
+  SetpointKind sent_kind;
   // This frame's own measurements, before the filters (NaN when not measured), why the range
   // was not, and what measured the yaw.
   double distance_measured_m, yaw_measured_deg;
@@ -58,6 +65,7 @@ struct LoopResult {
   double min_blade_clearance_m = 1e9;                  // closest the UAV came to any blade
   Task final_task = Task::kSearch;
   int frames = 0, detections = 0;
+  bool search_exhausted = false;  // the session gave up a search and held
 };
 
 // The closed-loop test's flight number `index` (0, 1, ...) of the series drawn from `series_seed`:
