@@ -3,6 +3,7 @@
 //   turbinenav-fly [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N]
 //                  [--search-turns N] [--log FILE]
 //   turbinenav-fly --flight N [--log FILE]     the closed-loop test's flight N, flown alone
+//   turbinenav-fly --near N [--log FILE]       its near-inspection flight N (20 or 30 m, gusts)
 //
 // --trace prints the flight once a second (task, estimates against truth, command); --grey
 // gives the navigator the frames' grey only, not their colour.
@@ -19,12 +20,32 @@
 
 using namespace turbinenav;
 
+namespace {
+
+const char* sent_name(SetpointKind kind) {
+  switch (kind) {
+    case SetpointKind::kMotion:
+      return "motion";
+    case SetpointKind::kTurn:
+      return "turn";
+    case SetpointKind::kHold:
+      return "hold";
+    case SetpointKind::kBackAway:
+      return "back-away";
+    case SetpointKind::kNone:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   LoopStart start;
   double phase = 20.0;
   unsigned long long seed = 1;
   std::string log_path = "out/fly/log.csv";
-  int flight = -1;
+  int flight = -1, near = -1;
   bool trace = false, grey_only = false;
   LoopParams params;
   const std::map<std::string, std::function<void(const char*)>> options = {
@@ -34,6 +55,7 @@ int main(int argc, char** argv) {
       {"--phase", [&](const char* v) { phase = std::atof(v); }},
       {"--seed", [&](const char* v) { seed = std::strtoull(v, nullptr, 10); }},
       {"--flight", [&](const char* v) { flight = std::atoi(v); }},
+      {"--near", [&](const char* v) { near = std::atoi(v); }},
       {"--log", [&](const char* v) { log_path = v; }},
       {"--search-turns", [&](const char* v) { params.session.max_search_turns = std::atof(v); }},
   };
@@ -47,7 +69,7 @@ int main(int argc, char** argv) {
     if (option == options.end() || i + 1 >= argc) {
       std::fprintf(stderr,
                    "usage: %s [--distance M] [--yaw DEG] [--camera DEG] [--phase DEG] [--seed N] "
-                   "[--flight N] [--search-turns N] [--trace] [--grey] [--log FILE]\n",
+                   "[--flight N] [--near N] [--search-turns N] [--trace] [--grey] [--log FILE]\n",
                    argv[0]);
       return 2;
     }
@@ -61,6 +83,15 @@ int main(int argc, char** argv) {
     scene = f.scene;
     start = f.start;
     seed = f.seed;
+  }
+  if (near >= 0) {
+    const NearFlight n = near_inspection_flights(near + 1).back();
+    scene = n.flight.scene;
+    start = n.flight.start;
+    seed = n.flight.seed;
+    const double turns = params.session.max_search_turns;
+    params = n.params;
+    params.session.max_search_turns = turns;
   }
   const TurbineModel model = scene.turbine.data_sheet();
   params.colour = !grey_only;
@@ -87,17 +118,18 @@ int main(int argc, char** argv) {
       "time_s,x,y,z,heading_deg,task,detected,fresh,distance_m,true_distance_m,yaw_deg,"
       "true_yaw_deg,"
       "forward,right,down,yaw_rate,distance_measured_m,yaw_measured_deg,range_reason,yaw_source,"
-      "detect_failure\n");
+      "detect_failure,sent\n");
   for (const LoopSample& s : log) {
     std::fprintf(
         f,
         "%.2f,%.3f,%.3f,%.3f,%.2f,%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-        "%s,%s,%s\n",
+        "%s,%s,%s,%s\n",
         s.time_s, s.position.x(), s.position.y(), s.position.z(), s.heading_deg, to_string(s.task),
         s.detected, s.fresh, s.distance_m, s.true_distance_m, s.yaw_deg, s.true_yaw_deg,
         s.command.forward, s.command.right, s.command.down, s.command.yaw_rate,
         s.distance_measured_m, s.yaw_measured_deg, s.range_reason ? s.range_reason : "",
-        s.yaw_source ? s.yaw_source : "", s.detect_failure ? s.detect_failure : "");
+        s.yaw_source ? s.yaw_source : "", s.detect_failure ? s.detect_failure : "",
+        sent_name(s.sent_kind));
   }
   std::fclose(f);
   if (trace) {

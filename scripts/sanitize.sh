@@ -23,7 +23,7 @@ scripts/test-deps.sh build-asan
 export ASAN_OPTIONS=detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan-suite.supp:print_suppressions=0
-export TURBINENAV_CLOSED_LOOP_RUNS=1 TURBINENAV_CLOSED_LOOP_FIRST=15 TURBINENAV_CLOSED_LOOP_AWAY=0 TURBINENAV_TEST_VIEWS_PERCENT=35
+export TURBINENAV_CLOSED_LOOP_RUNS=1 TURBINENAV_CLOSED_LOOP_FIRST=15 TURBINENAV_CLOSED_LOOP_AWAY=0 TURBINENAV_CLOSED_LOOP_NEAR=0 TURBINENAV_TEST_VIEWS_PERCENT=35
 rm -f build-asan/gst-test-registry.bin
 status=0
 if (($# > 0)); then

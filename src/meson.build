@@ -43,6 +43,8 @@ core_sources = files(
   'estimation/spinner_range.cpp',
   'estimation/yaw.cpp',
   'guidance/guidance.cpp',
+  'guidance/rotor_clearance.cpp',
+  'autopilot/approach_path.cpp',
   'autopilot/session.cpp',
   'link/serial_link.cpp',
   'link/udp_link.cpp',

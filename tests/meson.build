@@ -32,7 +32,9 @@ unit_tests = {
     ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],
   'blade-chord' : ['unit/test_blade_chord.cpp', ['BladeChord']],
   'guidance' : ['unit/test_guidance.cpp', ['Guidance']],
+  'rotor-clearance' : ['unit/test_rotor_clearance.cpp', ['RotorClearance']],
   'vehicle' : ['unit/test_vehicle.cpp', ['Vehicle']],
+  'position-hold' : ['unit/test_position_hold.cpp', ['PositionHold']],
   'mavlink' : ['unit/test_mavlink.cpp', ['Mavlink']],
   'autopilot-session' : ['unit/test_autopilot_session.cpp', ['AutopilotSession']],
 }

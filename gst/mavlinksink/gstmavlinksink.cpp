@@ -19,6 +19,13 @@
  * commands nothing unless the autopilot's heartbeat says GUIDED and armed.
  * Buffers without the meta are ignored (one warning).
  *
+ * Near the rotor (the meta's NEAR_ROTOR flag) a hold or a search's turn is a
+ * position set-point (MAV_FRAME_LOCAL_NED, position and yaw rate) at the
+ * autopilot's LOCAL_POSITION_NED where holding began, which gusts do not drag.
+ * With the target lost there for `backoff-after`, the UAV backs away along the
+ * positions it flew while tracked near the rotor, at `backoff-speed`, to where
+ * it came near, and searches there.
+ *
  * The device (a serial port, or `udp://HOST:PORT` for SITL and simulators) has
  * a thread of its own: rendering never waits on it. A device that vanishes is
  * reported with a warning and reopened with backoff while video keeps flowing;
@@ -111,6 +118,11 @@ const FieldSpec<SinkSettings, double> kDoubles[] = {
      "SEARCH turns the UAV in place at most this many full turns in a row, then holds and warns "
      "(0: SEARCH never turns)",
      0.0, 100.0, FIELD(double, session.max_search_turns)},
+    {"backoff-after",
+     "Near the rotor, the target lost this long: back away along the approach, then search (s)",
+     1.0, 600.0, FIELD(double, session.backoff_after_s)},
+    {"backoff-speed", "Backing away from the rotor without vision: this pace at most (m/s)", 0.1,
+     2.0, FIELD(double, session.backoff_speed)},
     {"attitude-rate", "Attitude events sent upstream per second, at most", 1.0, 200.0,
      FIELD(double, attitude_rate_hz)},
 };
@@ -170,12 +182,25 @@ static void post_link_message(GstMavlinkSink* self, const char* state, const Ses
   gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
 }
 
+/* "mavlinksink-search": what the search does without a target (exhausted, backing-away,
+ * backed-away), with the turns searched and the way back's length. */
+static void post_search_message(GstMavlinkSink* self, const char* state, const SessionEvent& e) {
+  gst_element_post_message(
+      GST_ELEMENT(self),
+      gst_message_new_element(GST_OBJECT(self),
+                              gst_structure_new("mavlinksink-search", "state", G_TYPE_STRING, state,
+                                                "turns", G_TYPE_DOUBLE, e.search_turns, "path-m",
+                                                G_TYPE_DOUBLE, e.path_m, NULL)));
+}
+
 static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now) {
   SinkState& st = *self->state;
   // Settings change under the object lock from the application's thread.
   GST_OBJECT_LOCK(self);
   const double heartbeat_timeout_s = st.settings.session.heartbeat_timeout_s;
   const double attitude_rate_hz = st.settings.attitude_rate_hz;
+  const double backoff_after_s = st.settings.session.backoff_after_s;
+  const double backoff_speed = st.settings.session.backoff_speed;
   GST_OBJECT_UNLOCK(self);
   switch (e.kind) {
     case SessionEvent::Kind::kAutopilotFound:
@@ -212,12 +237,19 @@ static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now
           ("Searched %.1f full turns without finding a turbine; holding.", e.search_turns),
           ("no tracked target since the search began; the UAV holds until one is "
            "tracked (max-search-turns)"));
-      gst_element_post_message(
-          GST_ELEMENT(self),
-          gst_message_new_element(
-              GST_OBJECT(self),
-              gst_structure_new("mavlinksink-search", "state", G_TYPE_STRING, "exhausted", "turns",
-                                G_TYPE_DOUBLE, e.search_turns, NULL)));
+      post_search_message(self, "exhausted", e);
+      break;
+    case SessionEvent::Kind::kBackingAway:
+      GST_ELEMENT_WARNING(self, STREAM, FAILED,
+                          ("Lost the turbine near the rotor; backing away along the approach."),
+                          ("no tracked target for %.1f s; %.1f m back at %.1f m/s (backoff-after, "
+                           "backoff-speed)",
+                           backoff_after_s, e.path_m, backoff_speed));
+      post_search_message(self, "backing-away", e);
+      break;
+    case SessionEvent::Kind::kBackedAway:
+      GST_INFO_OBJECT(self, "backed away to where the UAV came near the rotor; searching there");
+      post_search_message(self, "backed-away", e);
       break;
     case SessionEvent::Kind::kCommandAck:
       gst_element_post_message(
@@ -398,6 +430,7 @@ static GstFlowReturn gst_mavlink_sink_render(GstBaseSink* sink, GstBuffer* buffe
   c.time_s = now_s();
   c.tracked = (m->flags & GST_TURBINE_NAV_FLAG_TRACKING) != 0;
   c.searching = m->task == GST_TURBINE_NAV_TASK_SEARCH;
+  c.near_rotor = (m->flags & GST_TURBINE_NAV_FLAG_NEAR_ROTOR) != 0;
   c.forward = m->cmd_forward;
   c.right = m->cmd_right;
   c.down = m->cmd_down;

@@ -211,17 +211,29 @@ static gboolean ensure_telemetry(GstTurbineNav* self) {
   return TRUE;
 }
 
-/* Takes the user's latest settings; returns the camera roll, pitch and yaw rate (NaN unknown)
- * for this frame. A levelling gimbal holds roll and pitch, but the camera still turns with
- * the vehicle. */
+/* Why the inspection point the settings ask for is inside the rotor's clearance, or empty. */
+static std::string unsafe_inspection_point(const NavigatorParams& nav) {
+  const GuidanceParams g = guidance_params(nav);
+  return check_desired_distance(g.rotor, g.min_clearance_m, g.desired_distance_m,
+                                g.distance_tolerance_m);
+}
+
+/* Takes the user's latest settings (but an inspection point inside the rotor's clearance,
+ * refused with a warning: the flight goes on to the point it had); returns the camera roll, pitch
+ * and yaw rate (NaN unknown) for this frame. A levelling gimbal holds roll and pitch, but the
+ * camera still turns with the vehicle. */
 static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_deg,
                           double& yaw_rate_dps) {
   NavState& st = *self->state;
   bool stale = false;
+  std::string refused;
   GST_OBJECT_LOCK(self);
   if (st.settings_changed) {
-    st.active = st.settings;
-    st.navigator.set_params(st.active.nav);
+    refused = unsafe_inspection_point(st.settings.nav);
+    if (refused.empty()) {
+      st.active = st.settings;
+      st.navigator.set_params(st.active.nav);
+    }
     st.settings_changed = false;
   }
   roll_deg = st.active.mount_roll_deg;
@@ -238,6 +250,11 @@ static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_d
     stale = !st.active.gimbal && !recent;
   }
   GST_OBJECT_UNLOCK(self);
+  if (!refused.empty())
+    GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS,
+                        ("New settings refused: their inspection point is inside the rotor's "
+                         "clearance."),
+                        ("%s; the settings before them stay", refused.c_str()));
   if (stale && !st.warned_stale_attitude)
     GST_WARNING_OBJECT(self, "vehicle attitude is stale; searching as if level");
   st.warned_stale_attitude = stale;
@@ -265,7 +282,8 @@ static void fill_meta(GstTurbineNavMeta* m, const NavFrame& f, guint64 frame, in
   m->flags = (f.detected ? GST_TURBINE_NAV_FLAG_DETECTED : 0) |
              (f.tracking() ? GST_TURBINE_NAV_FLAG_TRACKING : 0) |
              (f.fresh ? GST_TURBINE_NAV_FLAG_FRESH : 0) |
-             (f.track == TrackState::kCoasting ? GST_TURBINE_NAV_FLAG_COASTING : 0);
+             (f.track == TrackState::kCoasting ? GST_TURBINE_NAV_FLAG_COASTING : 0) |
+             (f.near_rotor ? GST_TURBINE_NAV_FLAG_NEAR_ROTOR : 0);
   m->width = width;
   m->height = height;
   m->hub_x = f.hub.x();
@@ -334,9 +352,10 @@ static void post_message(GstTurbineNav* self, const NavFrame& f, guint64 frame, 
   GstStructure* s = gst_structure_new(
       "turbinenav", "frame", G_TYPE_UINT64, frame, "pts", G_TYPE_UINT64, pts, "detected",
       G_TYPE_BOOLEAN, f.detected, "tracking", G_TYPE_BOOLEAN, f.tracking(), "fresh", G_TYPE_BOOLEAN,
-      f.fresh, "tower_width_px", G_TYPE_DOUBLE, f.tower_width_px, "distance_m", G_TYPE_DOUBLE,
-      f.distance_m, "yaw_deg", G_TYPE_DOUBLE, f.yaw_deg, "task", G_TYPE_STRING, to_string(f.task),
-      "proc_ms", G_TYPE_DOUBLE, proc_ms, NULL);
+      f.fresh, "near_rotor", G_TYPE_BOOLEAN, f.near_rotor, "clearance_m", G_TYPE_DOUBLE,
+      f.worst_clearance_m, "tower_width_px", G_TYPE_DOUBLE, f.tower_width_px, "distance_m",
+      G_TYPE_DOUBLE, f.distance_m, "yaw_deg", G_TYPE_DOUBLE, f.yaw_deg, "task", G_TYPE_STRING,
+      to_string(f.task), "proc_ms", G_TYPE_DOUBLE, proc_ms, NULL);
   set_point(s, "hub", f.hub.x(), f.hub.y());
   set_point(s, "hub_measured", f.hub_measured.x(), f.hub_measured.y());
   set_point(s, "tower_top", f.tower_top.x(), f.tower_top.y());
@@ -517,6 +536,13 @@ static gboolean gst_turbine_nav_start(GstBaseTransform* trans) {
   st.active = st.settings;
   st.settings_changed = false;
   GST_OBJECT_UNLOCK(self);
+  const std::string unsafe = unsafe_inspection_point(st.active.nav);
+  if (!unsafe.empty()) {
+    GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS,
+                      ("The inspection point is inside the rotor's clearance."),
+                      ("%s", unsafe.c_str()));
+    return FALSE;
+  }
   st.navigator.set_params(st.active.nav);
   st.navigator.reset();
   st.frames = 0;

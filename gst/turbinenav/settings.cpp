@@ -110,6 +110,11 @@ const FieldSpec<ElementSettings, double> kDoubles[] = {
     // Guidance.
     {"desired-distance", "Inspection start: horizontal distance to the tower axis (m)", 1.0, 1000.0,
      FIELD(double, nav.guidance.desired_distance_m)},
+    {"min-clearance",
+     "Closest the UAV may come to the rotor's swept disc, for the worst pose within 3 sigmas of "
+     "what vision knows (m); 0 = from the data sheet: blade-length x (sin 8 deg + 0.05) for the "
+     "tips' tilt, cone and flex, + 2.5 m for the vehicle's excursion",
+     0.0, 500.0, FIELD(double, nav.guidance.min_clearance_m)},
     {"distance-tolerance", "ARRIVED within this of the desired distance (m)", 0.05, 100.0,
      FIELD(double, nav.guidance.distance_tolerance_m)},
     {"yaw-tolerance", "Aligned (T2 done) within this relative yaw (deg)", 0.1, 90.0,

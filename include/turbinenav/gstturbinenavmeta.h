@@ -25,10 +25,12 @@ typedef enum {
 
 typedef enum {
   GST_TURBINE_NAV_FLAG_NONE = 0,
-  GST_TURBINE_NAV_FLAG_DETECTED = 1 << 0, /* recognition found the hub in this frame */
-  GST_TURBINE_NAV_FLAG_TRACKING = 1 << 1, /* a hub track exists (measured or predicted) */
-  GST_TURBINE_NAV_FLAG_FRESH = 1 << 2,    /* this frame's detection updated the track */
-  GST_TURBINE_NAV_FLAG_COASTING = 1 << 3, /* the track is predicted only */
+  GST_TURBINE_NAV_FLAG_DETECTED = 1 << 0,   /* recognition found the hub in this frame */
+  GST_TURBINE_NAV_FLAG_TRACKING = 1 << 1,   /* a hub track exists (measured or predicted) */
+  GST_TURBINE_NAV_FLAG_FRESH = 1 << 2,      /* this frame's detection updated the track */
+  GST_TURBINE_NAV_FLAG_COASTING = 1 << 3,   /* the track is predicted only */
+  GST_TURBINE_NAV_FLAG_NEAR_ROTOR = 1 << 4, /* near the rotor by the last range known: every
+                                               hold must be a position hold */
 } GstTurbineNavFlags;
 
 typedef struct _GstTurbineNavMeta GstTurbineNavMeta;

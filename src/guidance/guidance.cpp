@@ -33,11 +33,15 @@ const char* to_string(Task task) {
 Command Guidance::step(const GuidanceInput& in) {
   const GuidanceParams& p = params_;
   Command cmd;
+  worst_clearance_m_ = NAN;
   if (!in.track_valid || !std::isfinite(in.hub_x) || in.focal_px <= 0.0) {
     task_ = Task::kSearch;
     cmd.yaw_rate = std::min(p.search_yaw_rate, p.max_yaw_rate) * last_side_;
     return cmd;
   }
+  const double range_known = std::isfinite(in.distance_m) ? in.distance_m : in.held_distance_m;
+  if (std::isfinite(range_known))
+    near_rotor_ = range_known < p.hold_position_within * p.desired_distance_m;
   // How far a held range, held_sigmas shorter, is still beyond the desired distance (NaN when
   // none is held): T3 approaches on it, and the aim rises on it.
   const double held_beyond = in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m -
@@ -134,12 +138,35 @@ Command Guidance::step(const GuidanceInput& in) {
   } else {
     task_ = Task::kArrived;
   }
+  keep_clearance(in, cmd);
   // Stale vision (a coasting track) may turn the camera but never move the UAV. Nor may a hub
   // whose tower has not been measured: a building's corner or a pylon's cross-arms can pass
   // for a rotor in one frame, and a turbine is only confirmed by its tower's width.
   if (!in.fresh || !(std::isfinite(in.distance_m) || std::isfinite(in.held_distance_m)))
     cmd.forward = cmd.right = cmd.down = 0.0;
   return cmd;
+}
+
+void Guidance::keep_clearance(const GuidanceInput& in, Command& cmd) {
+  const GuidanceParams& p = params_;
+  const bool measured = std::isfinite(in.distance_m);
+  const double range = measured ? in.distance_m : in.held_distance_m;
+  const double range_sigma = measured ? in.distance_sigma_m : in.held_distance_sigma_m;
+  const bool yaw_known = std::isfinite(in.yaw_deg);
+  const double yaw = yaw_known ? in.yaw_deg : in.held_yaw_deg;
+  const double yaw_sigma = yaw_known ? in.yaw_sigma_deg : in.held_yaw_sigma_deg;
+  worst_clearance_m_ =
+      worst_clearance(p.rotor, range, range_sigma, yaw, yaw_sigma, p.clearance_sigmas);
+  if (!std::isfinite(worst_clearance_m_) || !(p.min_clearance_m > 0.0)) return;
+  const double room = worst_clearance_m_ - p.min_clearance_m;
+  if (room < 0.0) {
+    // Away from the hub the camera faces: the way back from the disc.
+    cmd.forward = -std::min(p.retreat_speed, p.max_forward);
+    cmd.right = 0.0;
+  } else if (cmd.forward > 0.0) {
+    // Close in no faster than the approach could stop at the clearance.
+    cmd.forward = std::min(cmd.forward, p.forward_gain * room);
+  }
 }
 
 }  // namespace turbinenav

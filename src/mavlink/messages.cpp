@@ -67,6 +67,8 @@ std::optional<std::uint8_t> crc_extra(std::uint32_t msgid) {
       return Heartbeat::kCrcExtra;
     case Attitude::kId:
       return Attitude::kCrcExtra;
+    case LocalPositionNed::kId:
+      return LocalPositionNed::kCrcExtra;
     case CommandAck::kId:
       return CommandAck::kCrcExtra;
     case SetPositionTargetLocalNed::kId:
@@ -98,6 +100,18 @@ std::vector<std::uint8_t> pack(const Attitude& m) {
       .put(m.rollspeed)
       .put(m.pitchspeed)
       .put(m.yawspeed)
+      .done();
+}
+
+std::vector<std::uint8_t> pack(const LocalPositionNed& m) {
+  return Writer(LocalPositionNed::kLength)
+      .put(m.time_boot_ms)
+      .put(m.x)
+      .put(m.y)
+      .put(m.z)
+      .put(m.vx)
+      .put(m.vy)
+      .put(m.vz)
       .done();
 }
 
@@ -164,6 +178,19 @@ Attitude unpack_attitude(const std::vector<std::uint8_t>& payload) {
   m.rollspeed = r.get<float>();
   m.pitchspeed = r.get<float>();
   m.yawspeed = r.get<float>();
+  return m;
+}
+
+LocalPositionNed unpack_local_position(const std::vector<std::uint8_t>& payload) {
+  Reader r(payload);
+  LocalPositionNed m;
+  m.time_boot_ms = r.get<std::uint32_t>();
+  m.x = r.get<float>();
+  m.y = r.get<float>();
+  m.z = r.get<float>();
+  m.vx = r.get<float>();
+  m.vy = r.get<float>();
+  m.vz = r.get<float>();
   return m;
 }
 

@@ -14,6 +14,13 @@
 
 namespace turbinenav {
 
+GuidanceParams guidance_params(const NavigatorParams& params) {
+  GuidanceParams g = params.guidance;
+  g.rotor = RotorDisc::of(params.turbine);
+  if (!(g.min_clearance_m > 0.0)) g.min_clearance_m = default_min_clearance(params.turbine);
+  return g;
+}
+
 Navigator::Navigator(const NavigatorParams& params)
     : params_(params),
       detector_(params.detector),
@@ -21,7 +28,7 @@ Navigator::Navigator(const NavigatorParams& params)
       distance_(params.distance_filter),
       yaw_(params.yaw_filter),
       chord_scale_(params.blade_chord),
-      guidance_(params.guidance),
+      guidance_(guidance_params(params)),
       held_range_(params.held_range),
       held_yaw_(params.held_yaw) {}
 
@@ -32,7 +39,7 @@ void Navigator::set_params(const NavigatorParams& params) {
   distance_.set_params(params.distance_filter);
   yaw_.set_params(params.yaw_filter);
   chord_scale_.set_params(params.blade_chord);
-  guidance_.set_params(params.guidance);
+  guidance_.set_params(guidance_params(params));
   held_range_.set_params(params.held_range);
   held_yaw_.set_params(params.held_yaw);
 }
@@ -362,6 +369,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.hub_x = f.hub.x();
   in.hub_y = f.hub.y();
   in.distance_m = f.distance_m;
+  in.distance_sigma_m = f.distance_sigma_m;
   // Recorded video does not move as commanded: there the held range only places the tower.
   if (params_.commands_flown) {
     in.held_distance_m = held_range_.value();
@@ -385,6 +393,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   f.command = guidance_.step(in);
   f.task = guidance_.task();
   f.aim_y = guidance_.aim_y();
+  f.worst_clearance_m = guidance_.worst_clearance_m();
+  f.near_rotor = guidance_.near_rotor();
   return f;
 }
 

@@ -84,6 +84,8 @@ void append_telemetry_json(std::string& out, const NavFrame& f, std::uint64_t fr
   w.boolean(f.tracking());
   w.key("fresh");
   w.boolean(f.fresh);
+  w.key("near_rotor");
+  w.boolean(f.near_rotor);
   w.key("hub");
   w.point(f.hub.x(), f.hub.y());
   w.key("hub_measured");
@@ -100,6 +102,8 @@ void append_telemetry_json(std::string& out, const NavFrame& f, std::uint64_t fr
   w.number(f.yaw_deg);
   w.key("yaw_sigma_deg");
   w.number(f.yaw_sigma_deg);
+  w.key("clearance_m");
+  w.number(f.worst_clearance_m);
   w.key("blades_deg");
   out += '[';
   for (int i = 0; i < 3; ++i) {

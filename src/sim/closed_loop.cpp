@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "turbinenav/guidance/rotor_clearance.hpp"
 #include "turbinenav/scene/renderer.hpp"
 #include "turbinenav/scene/scenario.hpp"
 #include "turbinenav/sim/simulated_autopilot.hpp"
@@ -35,6 +36,19 @@ std::vector<LoopFlight> random_loop_flights(int count, std::uint64_t series_seed
   return flights;
 }
 
+std::vector<NearFlight> near_inspection_flights(int count) {
+  const std::vector<LoopFlight> flights = random_loop_flights(count, 4141);
+  std::vector<NearFlight> near(flights.size());
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    near[i].flight = flights[i];
+    near[i].flight.scene.intrinsics = Intrinsics::from_hfov(480, 270, 70.0);
+    near[i].flight.start.heading_offset_deg *= 70.0 / 45.0;
+    near[i].params.navigator.guidance.desired_distance_m = i % 2 ? 30.0 : 20.0;
+    near[i].params.vehicle.gust_sigma = static_cast<double>(i % 4);
+  }
+  return near;
+}
+
 namespace {
 
 // mavlinksink's I/O thread and turbinesrc's socket, on the simulation's clock: what the
@@ -59,6 +73,7 @@ VisionCommand vision_command(const NavFrame& f, double time_s) {
   c.time_s = time_s;
   c.tracked = f.tracking();
   c.searching = f.task == Task::kSearch;
+  c.near_rotor = f.near_rotor;
   c.forward = f.command.forward;
   c.right = f.command.right;
   c.down = f.command.down;
@@ -109,6 +124,9 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     result.detections += f.detected ? 1 : 0;
     result.min_blade_clearance_m =
         std::min(result.min_blade_clearance_m, blade_clearance(spec.turbine, vehicle.position()));
+    result.min_disc_clearance_m =
+        std::min(result.min_disc_clearance_m,
+                 disc_clearance(RotorDisc::of(model), truth.distance_tower_m, truth.yaw_deg));
     if (log)
       log->push_back(
           {t, vehicle.position(), vehicle.heading_deg(), f.task, f.detected, f.fresh, f.distance_m,

@@ -1,5 +1,6 @@
 #include "turbinenav/sim/simulated_autopilot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "turbinenav/angles.hpp"
@@ -10,7 +11,7 @@ using namespace mavlink;
 
 SimulatedAutopilot::SimulatedAutopilot(const VehicleParams& params, const Pose& start,
                                        std::uint64_t seed)
-    : vehicle_(params, start.position, start.heading_deg, seed) {}
+    : vehicle_(params, start.position, start.heading_deg, seed), origin_(start.position) {}
 
 void SimulatedAutopilot::receive(const std::uint8_t* data, std::size_t n, double time_s) {
   frames_.clear();
@@ -19,20 +20,31 @@ void SimulatedAutopilot::receive(const std::uint8_t* data, std::size_t n, double
     if (f.msgid != SetPositionTargetLocalNed::kId) continue;
     const SetPositionTargetLocalNed sp = unpack_set_position_target(f.payload);
     if (sp.target_system != 1) continue;
-    // Only what the guidance uses: body-frame velocity and yaw rate.
-    if (sp.coordinate_frame != kFrameBodyOffsetNed || sp.type_mask != kTypeMaskVelocityYawRate ||
-        !std::isfinite(sp.vx) || !std::isfinite(sp.vy) || !std::isfinite(sp.vz) ||
-        !std::isfinite(sp.yaw_rate)) {
+    const bool finite = std::isfinite(sp.x) && std::isfinite(sp.y) && std::isfinite(sp.z) &&
+                        std::isfinite(sp.vx) && std::isfinite(sp.vy) && std::isfinite(sp.vz) &&
+                        std::isfinite(sp.yaw_rate);
+    const bool velocity =
+        sp.coordinate_frame == kFrameBodyOffsetNed && sp.type_mask == kTypeMaskVelocityYawRate;
+    const bool position =
+        sp.coordinate_frame == kFrameLocalNed && sp.type_mask == kTypeMaskPositionYawRate;
+    // Only what turbinenav uses: body-frame velocity, or a local position, with a yaw rate.
+    if (!finite || !(velocity || position)) {
       ++refused_;
       refusal_pending_ = true;
       continue;
     }
     Command c;
-    c.forward = sp.vx;
-    c.right = sp.vy;
-    c.down = sp.vz;
     c.yaw_rate = rad2deg(sp.yaw_rate);
-    vehicle_.command(time_s, c);
+    if (velocity) {
+      c.forward = sp.vx;
+      c.right = sp.vy;
+      c.down = sp.vz;
+      vehicle_.command(time_s, c);
+    } else {
+      // North-east-down from the origin to the world's east, north, up.
+      vehicle_.hold_at(time_s, origin_ + Eigen::Vector3d(sp.y, sp.x, -sp.z), c.yaw_rate);
+      ++position_setpoints_;
+    }
     last_ = c;
     last_setpoint_s_ = time_s;
     ++setpoints_;
@@ -74,6 +86,19 @@ void SimulatedAutopilot::emit(double time_s, std::vector<std::uint8_t>& out) {
   a.yaw = static_cast<float>(deg2rad(p.heading_deg));
   a.yawspeed = static_cast<float>(deg2rad(vehicle_.yaw_rate_dps()));
   encoder_.encode(a, out);
+  if (time_s >= next_position_s_) {
+    const Eigen::Vector3d p = vehicle_.position() - origin_, v = vehicle_.velocity();
+    LocalPositionNed lp;
+    lp.time_boot_ms = static_cast<std::uint32_t>(time_s * 1000.0);
+    lp.x = static_cast<float>(p.y());
+    lp.y = static_cast<float>(p.x());
+    lp.z = static_cast<float>(-p.z());
+    lp.vx = static_cast<float>(v.y());
+    lp.vy = static_cast<float>(v.x());
+    lp.vz = static_cast<float>(-v.z());
+    encoder_.encode(lp, out);
+    next_position_s_ = std::max(next_position_s_ + 0.1, time_s + 0.05);
+  }
   if (refusal_pending_) {
     StatusText t;
     t.severity = 4;  // warning

@@ -14,7 +14,17 @@ Vehicle::Vehicle(const VehicleParams& params, const Eigen::Vector3d& position, d
       rng_(seed) {}
 
 void Vehicle::command(double time_s, const Command& c) {
-  pending_.emplace_back(time_s, c);
+  Setpoint sp;
+  sp.velocity = c;
+  pending_.emplace_back(time_s, sp);
+}
+
+void Vehicle::hold_at(double time_s, const Eigen::Vector3d& position, double yaw_rate_dps) {
+  Setpoint sp;
+  sp.velocity.yaw_rate = yaw_rate_dps;
+  sp.position_mode = true;
+  sp.position = position;
+  pending_.emplace_back(time_s, sp);
 }
 
 Pose Vehicle::camera_pose() const {
@@ -32,23 +42,39 @@ void Vehicle::step(double time_s, double dt) {
     active_since_ = pending_.front().first + params_.command_latency_s;
     pending_.pop_front();
   }
-  Command c = time_s - active_since_ > params_.guided_timeout_s ? Command{} : active_;
+  const Setpoint sp = time_s - active_since_ > params_.guided_timeout_s ? Setpoint{} : active_;
+  const Command& c = sp.velocity;
 
-  // Body-frame set-point (forward, right, down) to the world (east, north, up).
-  const double h = deg2rad(heading_deg_);
-  const Eigen::Vector3d forward(std::sin(h), std::cos(h), 0.0),
-      right(std::cos(h), -std::sin(h), 0.0);
-  const Eigen::Vector3d commanded =
-      forward * c.forward + right * c.right - Eigen::Vector3d::UnitZ() * c.down;
-  target_ += commanded * dt;
-  Eigen::Vector3d error = target_ - position_;
-  if (error.norm() > params_.position_leash_m) {
-    error *= params_.position_leash_m / error.norm();
-    target_ = position_ + error;
+  Eigen::Vector3d wanted;
+  if (sp.position_mode) {
+    target_ = sp.position;
+    shaped_.setZero();
+    wanted = params_.position_gain * (target_ - position_);
+    if (wanted.norm() > params_.max_position_speed)
+      wanted *= params_.max_position_speed / wanted.norm();
+  } else {
+    // Body-frame set-point (forward, right, down) to the world (east, north, up).
+    const double h = deg2rad(heading_deg_);
+    const Eigen::Vector3d forward(std::sin(h), std::cos(h), 0.0),
+        right(std::cos(h), -std::sin(h), 0.0);
+    const Eigen::Vector3d commanded =
+        forward * c.forward + right * c.right - Eigen::Vector3d::UnitZ() * c.down;
+    Eigen::Vector3d change = commanded - shaped_;
+    if (change.norm() > params_.max_accel * dt) change *= params_.max_accel * dt / change.norm();
+    shaped_ += change;
+    target_ += shaped_ * dt;
+    Eigen::Vector3d error = target_ - position_;
+    if (error.norm() > params_.position_leash_m) {
+      error *= params_.position_leash_m / error.norm();
+      target_ = position_ + error;
+    }
+    wanted = shaped_ + params_.position_gain * error;
   }
-  const Eigen::Vector3d wanted = commanded + params_.position_gain * error;
-  Eigen::Vector3d accel = (wanted - velocity_) / params_.velocity_lag_s;
-  if (accel.norm() > params_.max_accel) accel *= params_.max_accel / accel.norm();
+  // The velocity loop's integrator learns the wind and leans into it: the air-relative
+  // velocity flown is the ground velocity wanted less the wind it has learned.
+  const Eigen::Vector3d air_wanted = wanted - wind_learned_;
+  Eigen::Vector3d accel = (air_wanted - velocity_) / params_.velocity_lag_s;
+  if (accel.norm() > params_.max_tilt_accel) accel *= params_.max_tilt_accel / accel.norm();
   velocity_ += accel * dt;
 
   const double yaw_accel = std::clamp((c.yaw_rate - yaw_rate_) / params_.yaw_rate_lag_s,
@@ -62,6 +88,7 @@ void Vehicle::step(double time_s, double dt) {
   gust_ = Eigen::Vector3d(a * gust_.x() + s * n(rng_), a * gust_.y() + s * n(rng_), 0.0);
 
   position_ += (velocity_ + gust_) * dt;
+  wind_learned_ += (gust_ - wind_learned_) * std::min(1.0, dt / params_.wind_learning_s);
   heading_deg_ = std::fmod(heading_deg_ + yaw_rate_ * dt + 360.0, 360.0);
   // The gimbal's residual wanders slowly within its bound.
   const double g = params_.gimbal_residual_deg;

@@ -84,6 +84,15 @@ class PtyAutopilot {
     if (master_ >= 0) (void)!write(master_, out.data(), out.size());
   }
 
+  void send_position(float north, float east, float down) {
+    LocalPositionNed p;
+    p.x = north, p.y = east, p.z = down;
+    std::vector<std::uint8_t> out;
+    enc_.encode(p, out);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (master_ >= 0) (void)!write(master_, out.data(), out.size());
+  }
+
   struct Received {
     double time_s;
     Frame frame;
@@ -205,7 +214,8 @@ class SinkPipeline {
   GstStateChangeReturn play() { return gst_element_set_state(pipeline_, GST_STATE_PLAYING); }
   GstElement* src() const { return src_; }
 
-  void push(bool with_meta = true, bool tracked = true, bool searching = false) {
+  void push(bool with_meta = true, bool tracked = true, bool searching = false,
+            bool near_rotor = false) {
     GstBuffer* buf = gst_buffer_new_allocate(nullptr, 256, nullptr);
     gst_buffer_memset(buf, 0, 0, 256);
     GST_BUFFER_PTS(buf) = pts_;
@@ -213,7 +223,8 @@ class SinkPipeline {
     pts_ += GST_SECOND / 20;
     if (with_meta) {
       GstTurbineNavMeta* m = gst_buffer_add_turbine_nav_meta(buf);
-      m->flags = tracked ? (GST_TURBINE_NAV_FLAG_TRACKING | GST_TURBINE_NAV_FLAG_FRESH) : 0;
+      m->flags = (tracked ? (GST_TURBINE_NAV_FLAG_TRACKING | GST_TURBINE_NAV_FLAG_FRESH) : 0) |
+                 (near_rotor ? GST_TURBINE_NAV_FLAG_NEAR_ROTOR : 0);
       m->task = searching ? GST_TURBINE_NAV_TASK_SEARCH : GST_TURBINE_NAV_TASK_T3;
       m->cmd_forward = searching ? 0.0 : 1.0;
       m->cmd_right = searching ? 0.0 : -0.5;
@@ -231,10 +242,10 @@ class SinkPipeline {
     }
   }
   // turbinenav searching, as it does with no target tracked: a turn of 12 deg/s, at 20 Hz.
-  void search(double seconds) {
+  void search(double seconds, bool near_rotor = false) {
     const double end = now_s() + seconds;
     while (now_s() < end) {
-      push(true, false, true);
+      push(true, false, true, near_rotor);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
@@ -432,6 +443,39 @@ TEST(MavlinkSink, ASearchPastItsTurnsHoldsWithAWarningAndAText) {
   EXPECT_TRUE(has_message(msgs, GST_MESSAGE_WARNING, "without finding a turbine"));
   EXPECT_TRUE(has_message(msgs, GST_MESSAGE_ELEMENT, "mavlinksink-search"));
   unref_all(msgs);
+}
+
+TEST(MavlinkSink, NearTheRotorASearchHoldsTheAutopilotsPositionAsItTurns) {
+  const std::string dev = link_path("ap-near");
+  PtyAutopilot ap(dev);
+  SinkPipeline p("device=" + dev);
+  ASSERT_NE(p.play(), GST_STATE_CHANGE_FAILURE);
+  // The autopilot reports where it is; the UAV drifts on after holding began, as in a gust.
+  std::atomic<bool> reporting{true};
+  std::thread positions([&] {
+    for (float north = 12.0f; reporting; north += 0.05f) {
+      ap.send_position(north, -3.0f, -80.0f);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  p.search(2.0, true);
+  reporting = false;
+  positions.join();
+  const auto sp = setpoints(ap.received());
+  ASSERT_GE(sp.size(), 10u);
+  int held = 0;
+  for (const auto& x : sp) {
+    if (x.coordinate_frame != kFrameLocalNed) continue;  // before the first position came
+    ++held;
+    EXPECT_EQ(x.type_mask, kTypeMaskPositionYawRate);
+    // The point where holding began, not wherever the UAV has drifted since.
+    EXPECT_FLOAT_EQ(x.x, sp.back().x);
+    EXPECT_NEAR(x.x, 12.0f, 0.2f);
+    EXPECT_FLOAT_EQ(x.y, -3.0f);
+    EXPECT_FLOAT_EQ(x.z, -80.0f);
+    EXPECT_NEAR(x.yaw_rate, deg2rad(12.0), 1e-6);
+  }
+  EXPECT_GE(held, static_cast<int>(sp.size()) - 3);
 }
 
 TEST(MavlinkSink, RequireGuidedIsRespected) {

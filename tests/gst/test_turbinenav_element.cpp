@@ -488,6 +488,53 @@ TEST(TurbineNavElement, UnwritableTelemetryLocationIsAClearError) {
   gst_object_unref(p);
 }
 
+namespace {
+
+// The first error (or EOS) `description` posts, its message; empty at EOS or with nothing.
+std::string first_error(const std::string& description) {
+  GError* error = nullptr;
+  GstElement* p = gst_parse_launch(description.c_str(), &error);
+  EXPECT_EQ(error, nullptr);
+  g_clear_error(&error);
+  if (!p) return "";
+  gst_element_set_state(p, GST_STATE_PLAYING);
+  GstBus* bus = gst_element_get_bus(p);
+  GstMessage* msg = gst_bus_timed_pop_filtered(
+      bus, 10 * GST_SECOND, static_cast<GstMessageType>(GST_MESSAGE_ERROR | GST_MESSAGE_EOS));
+  std::string text;
+  if (msg && GST_MESSAGE_TYPE(msg) == GST_MESSAGE_ERROR) {
+    GError* err = nullptr;
+    gchar* debug = nullptr;
+    gst_message_parse_error(msg, &err, &debug);
+    text = std::string(err->message) + " | " + (debug ? debug : "");
+    g_clear_error(&err);
+    g_free(debug);
+  }
+  if (msg) gst_message_unref(msg);
+  gst_object_unref(bus);
+  gst_element_set_state(p, GST_STATE_NULL);
+  gst_object_unref(p);
+  return text;
+}
+
+}  // namespace
+
+TEST(TurbineNavElement, AnInspectionPointInsideTheRotorsClearanceIsRefusedAtStart) {
+  // The default data sheet: hub offset 5.5 m, blades 40 m, a clearance of 10.1 m.
+  const std::string refused =
+      first_error("turbinesrc num-buffers=2 ! turbinenav desired-distance=14 ! fakesink");
+  EXPECT_NE(refused.find("inside the rotor's clearance"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("min-clearance 10.1 m"), std::string::npos) << refused;
+  // A larger clearance refuses a point that the default allows, ...
+  EXPECT_FALSE(
+      first_error("turbinesrc num-buffers=2 ! turbinenav desired-distance=20 min-clearance=15 ! "
+                  "fakesink")
+          .empty());
+  // ... and the point the default allows runs to the end of the stream.
+  EXPECT_EQ(first_error("turbinesrc num-buffers=2 ! turbinenav desired-distance=20 ! fakesink"),
+            "");
+}
+
 // A frame another branch still holds (a tee) must not be copied when the
 // element only reads it; with the overlay it is drawn on a copy of its own.
 TEST(TurbineNavElement, SharedFramesAreReadInPlaceAndCopiedOnlyToDrawOn) {

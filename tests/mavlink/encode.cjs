@@ -1,6 +1,6 @@
 // Writes MAVLink 2 messages encoded by node-mavlink to a file: an autopilot's
-// HEARTBEAT (ArduCopter, GUIDED, armed), ATTITUDE, COMMAND_ACK, STATUSTEXT and a
-// SET_POSITION_TARGET_LOCAL_NED, signed when a passphrase is given.
+// HEARTBEAT (ArduCopter, GUIDED, armed), ATTITUDE, COMMAND_ACK, STATUSTEXT, a
+// SET_POSITION_TARGET_LOCAL_NED and a LOCAL_POSITION_NED, signed when a passphrase is given.
 //   node encode.cjs FILE [PASSPHRASE]
 'use strict';
 const fs = require('fs');
@@ -43,10 +43,19 @@ target.vy = -0.5;
 target.vz = 0.25;
 target.yawRate = 0.1;
 
+const position = new mav.common.LocalPositionNed();
+position.timeBootMs = 777;
+position.x = 12.5;
+position.y = -3.25;
+position.z = -80.5;
+position.vx = 0.5;
+position.vy = -0.25;
+position.vz = 0.125;
+
 const chunks = [];
 let seq = 0;
 let timestamp = Date.now();
-for (const msg of [heartbeat, attitude, ack, text, target]) {
+for (const msg of [heartbeat, attitude, ack, text, target, position]) {
   let buffer = protocol.serialize(msg, seq++);
   if (key) buffer = protocol.sign(buffer, 1, key, timestamp++);
   chunks.push(buffer);

@@ -165,7 +165,7 @@ TEST_F(NodeMavlink, OurParserReadsWhatNodeMavlinkEncodes) {
     if (sign) p.set_signing(signing_key_from_string("autopilot secret"));
     std::vector<Frame> f;
     p.feed(bytes.data(), bytes.size(), f);
-    ASSERT_EQ(f.size(), 5u);
+    ASSERT_EQ(f.size(), 6u);
     EXPECT_EQ(p.stats().bad_crc, 0u);
     const Heartbeat hb = unpack_heartbeat(f[0].payload);
     EXPECT_EQ(hb.type, kTypeQuadrotor);
@@ -181,6 +181,14 @@ TEST_F(NodeMavlink, OurParserReadsWhatNodeMavlinkEncodes) {
     const auto sp = unpack_set_position_target(f[4].payload);
     EXPECT_FLOAT_EQ(sp.vx, 1.25f);
     EXPECT_EQ(sp.type_mask, 0x05C7);
+    const LocalPositionNed lp = unpack_local_position(f[5].payload);
+    EXPECT_EQ(lp.time_boot_ms, 777u);
+    EXPECT_FLOAT_EQ(lp.x, 12.5f);
+    EXPECT_FLOAT_EQ(lp.y, -3.25f);
+    EXPECT_FLOAT_EQ(lp.z, -80.5f);
+    EXPECT_FLOAT_EQ(lp.vx, 0.5f);
+    EXPECT_FLOAT_EQ(lp.vy, -0.25f);
+    EXPECT_FLOAT_EQ(lp.vz, 0.125f);
     for (const Frame& fr : f) {
       EXPECT_EQ(fr.signed_frame, sign);
       EXPECT_EQ(fr.signature_ok, sign);
@@ -234,5 +242,46 @@ TEST_F(NodeMavlink, DecodesTheSessionsSearchTurnsAndItsGiveUp) {
   EXPECT_NEAR(turns, 30, 2);
   EXPECT_GE(holds, 15);
   EXPECT_EQ(texts, 1);
+  EXPECT_EQ(number(lines.back(), "invalid"), 0);
+}
+
+TEST_F(NodeMavlink, DecodesTheSessionsPositionHoldNearTheRotor) {
+  // The session told it is near the rotor, the autopilot at 12.5 N, -3.25 E, 80.5 m up: a
+  // search there is a position set-point at that point with the search's yaw rate.
+  turbinenav::AutopilotSession session(turbinenav::SessionParams{});
+  Encoder autopilot(1, 1);
+  std::vector<std::uint8_t> heard;
+  Heartbeat hb;
+  hb.type = kTypeQuadrotor, hb.autopilot = kAutopilotArdupilot, hb.custom_mode = kCopterModeGuided;
+  hb.base_mode = kModeFlagCustomModeEnabled | kModeFlagSafetyArmed;
+  autopilot.encode(hb, heard);
+  LocalPositionNed lp;
+  lp.x = 12.5f, lp.y = -3.25f, lp.z = -80.5f;
+  autopilot.encode(lp, heard);
+  session.receive(heard.data(), heard.size(), 0.0);
+  turbinenav::VisionCommand c;
+  c.time_s = 0.0;
+  c.searching = true;
+  c.near_rotor = true;
+  c.yaw_rate = -12.0;
+  session.set_command(c);
+  std::vector<std::uint8_t> bytes;
+  session.tick(0.0, bytes);
+  const std::string path = temp("session-position-hold.bin");
+  write(path, bytes);
+  const auto lines = node("decode.cjs", path);
+  int holds = 0;
+  for (const std::string& l : lines) {
+    if (number(l, "msgid") != 84) continue;
+    SCOPED_TRACE(l);
+    ++holds;
+    EXPECT_EQ(number(l, "coordinate_frame"), 1);  // MAV_FRAME_LOCAL_NED
+    EXPECT_EQ(number(l, "type_mask"), 0x05F8);
+    EXPECT_FLOAT_EQ(number(l, "x"), 12.5f);
+    EXPECT_FLOAT_EQ(number(l, "y"), -3.25f);
+    EXPECT_FLOAT_EQ(number(l, "z"), -80.5f);
+    EXPECT_NEAR(number(l, "yaw_rate"), -12.0 * M_PI / 180.0, 1e-6);
+  }
+  EXPECT_EQ(holds, 1);
   EXPECT_EQ(number(lines.back(), "invalid"), 0);
 }

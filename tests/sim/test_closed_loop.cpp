@@ -26,17 +26,19 @@ struct Flight {
   bool moved_without_fresh_vision = false;
   double first_tracked_s = NAN;  // when a target was first tracked
   bool on_target = false;
+  LoopParams params;
 };
 
 // Flies every flight, two at a time (the machine's two cores), each worker taking the next
 // start when it is free: a failed start flies the whole time limit, five times an arrival's.
-void fly(std::vector<Flight>& runs, const LoopParams& params) {
+void fly(std::vector<Flight>& runs) {
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i = next++; i < runs.size(); i = next++) {
       std::vector<LoopSample> log;
       Flight& r = runs[i];
       const LoopFlight& f = r.flight;
+      const LoopParams& params = r.params;
       r.result =
           run_closed_loop(f.scene, f.scene.turbine.data_sheet(), f.start, params, f.seed, &log);
       for (const LoopSample& s : log) {
@@ -69,11 +71,13 @@ int report(const std::vector<Flight>& runs, const char* what) {
     min_clearance = std::min(min_clearance, r.result.min_blade_clearance_m);
     std::printf(
         "run %2d: start %4.1f m %+5.1f deg, camera %+6.1f deg off | %s after %5.1f s: %5.1f m "
-        "%+5.1f deg (%s), first tracked at %5.1f s, clearance %4.1f m, detected %d/%d frames\n",
+        "%+5.1f deg (%s), first tracked at %5.1f s, clearance %4.1f m (disc %4.1f m), detected "
+        "%d/%d frames\n",
         r.number, r.flight.start.distance_m, r.flight.start.yaw_deg,
         r.flight.start.heading_offset_deg, r.on_target ? "ARRIVED" : "failed ", r.result.time_s,
         r.result.final_distance_m, r.result.final_yaw_deg, to_string(r.result.final_task),
-        r.first_tracked_s, r.result.min_blade_clearance_m, r.result.detections, r.result.frames);
+        r.first_tracked_s, r.result.min_blade_clearance_m, r.result.min_disc_clearance_m,
+        r.result.detections, r.result.frames);
     EXPECT_FALSE(r.moved_without_fresh_vision) << "run " << r.number;
     EXPECT_GT(r.result.min_blade_clearance_m, clearance_margin) << "run " << r.number;
   }
@@ -105,8 +109,7 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
     runs[i].number = first + i;
     runs[i].flight = flights[first + i];
   }
-  const LoopParams params;
-  fly(runs, params);
+  fly(runs);
   const int arrived = report(runs, "random starts");
   // 95 % of the acceptance set. A shortened run (the sanitizers') or other starts check the
   // safety of their flights only.
@@ -129,8 +132,7 @@ TEST(ClosedLoop, StartsFacingAwayTurnToTheTurbineAndArrive) {
     runs[i].flight = flights[i];
     runs[i].flight.start.heading_offset_deg = headings[i % 3];
   }
-  const LoopParams params;
-  fly(runs, params);
+  fly(runs);
   const int arrived = report(runs, "starts facing away");
   for (const Flight& r : runs) {
     EXPECT_TRUE(std::isfinite(r.first_tracked_s)) << "run " << r.number << " never found it";
@@ -138,4 +140,38 @@ TEST(ClosedLoop, StartsFacingAwayTurnToTheTurbineAndArrive) {
   }
   // As often as the random starts (95 %): all of six.
   EXPECT_GE(arrived, count - count / 20);
+}
+
+TEST(ClosedLoop, NearInspectionPointsInGustsNeverComeInsideTheClearance) {
+  // Inspection points 20 and 30 m out, a wider lens (70 deg), the camera up to 70 deg off the
+  // hub at the start, gusts of 0 to 3 m/s: the UAV must never come inside the rotor's
+  // clearance by the truth, whatever the vision reads. TURBINENAV_CLOSED_LOOP_NEAR sets how
+  // many starts (0 skips the test: the sanitizers' run).
+  const int count = env_int("TURBINENAV_CLOSED_LOOP_NEAR", 20, 0, 200);
+  if (count == 0) GTEST_SKIP() << "TURBINENAV_CLOSED_LOOP_NEAR=0";
+  const std::vector<NearFlight> flights = near_inspection_flights(count);
+  std::vector<Flight> runs(count);
+  std::vector<double> min_clearance(count);
+  for (int i = 0; i < count; ++i) {
+    Flight& r = runs[i];
+    r.number = i;
+    r.flight = flights[i].flight;
+    r.params = flights[i].params;
+    NavigatorParams as_flown = r.params.navigator;
+    as_flown.turbine = r.flight.scene.turbine.data_sheet();
+    min_clearance[i] = guidance_params(as_flown).min_clearance_m;
+  }
+  fly(runs);
+  const int arrived = report(runs, "near inspection points in gusts");
+  double closest = 1e9, least_margin = 1e9;
+  for (int i = 0; i < count; ++i) {
+    const Flight& r = runs[i];
+    closest = std::min(closest, r.result.min_disc_clearance_m);
+    least_margin = std::min(least_margin, r.result.min_disc_clearance_m - min_clearance[i]);
+    EXPECT_GT(r.result.min_disc_clearance_m, min_clearance[i]) << "run " << r.number;
+  }
+  std::printf(
+      "near inspection points: %d of %d on target; closest to the rotor's disc %.1f m, "
+      "%.1f m outside the min-clearance\n",
+      arrived, count, closest, least_margin);
 }

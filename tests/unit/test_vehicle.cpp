@@ -48,7 +48,7 @@ TEST(Vehicle, FollowsABodyFrameSetPointThenStopsWhereItWasLeft) {
   EXPECT_NEAR(v.position().x(), 10.0, 1.0);
   EXPECT_NEAR(v.position().y(), -5.0, 0.5);
   EXPECT_NEAR(v.position().z(), 2.0, 0.3);
-  fly(v, t, 3.0, Command{});  // it settles on the target it was left with
+  fly(v, t, 5.0, Command{});  // it settles on the target it was left with
   const Eigen::Vector3d stopped = v.position();
   fly(v, t, 10.0, Command{});
   EXPECT_LT((v.position() - stopped).norm(), 0.05);

@@ -11,6 +11,14 @@
 //     rate with zero velocity, for at most max_search_turns full turns in a row,
 //     after which it holds and says so (a STATUSTEXT to the autopilot, an event);
 //   - anything else is a hold (zero velocity and zero yaw rate);
+//   - near the rotor (the command says so, and the autopilot's LOCAL_POSITION_NED is
+//     recent) a hold and a search's turn are position set-points instead, at the
+//     point where the UAV was when holding began: gusts drag a zero velocity's
+//     target along, never a position's;
+//   - near the rotor with the target lost for backoff_after_s, the UAV backs away
+//     along the path it came by (its positions while tracked near the rotor) at
+//     backoff_speed, to where it came near, then searches there anew: the one motion
+//     without fresh vision, over ground it flew clear of the blades moments ago;
 //   - with require_guided, nothing is commanded unless the autopilot's last
 //     heartbeat (within the heartbeat timeout) says GUIDED and armed;
 //   - an autopilot heard once and then silent for the heartbeat timeout gets
@@ -25,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "turbinenav/autopilot/approach_path.hpp"
 #include "turbinenav/mavlink/codec.hpp"
 
 namespace turbinenav {
@@ -35,6 +44,11 @@ struct SessionParams {
   double rate_hz = 10.0;             // set-points per second
   double command_timeout_s = 0.5;    // older commands are stale: hold
   double heartbeat_timeout_s = 3.0;  // the autopilot is lost after this long without one
+  double position_timeout_s = 1.0;   // an older LOCAL_POSITION_NED is no place to hold
+  // Lost near the rotor this long, the UAV backs away: as long as the search's two turns at its
+  // 12 deg/s, after which turning on where the rotor fills the view finds nothing new.
+  double backoff_after_s = 60.0;
+  double backoff_speed = 0.5;  // m/s, walking pace
   bool require_guided = true;
   double max_forward = 3.0, max_lateral = 3.0, max_vertical = 1.5;  // m/s
   double max_yaw_rate = 30.0;                                       // deg/s
@@ -51,6 +65,8 @@ struct VisionCommand {
   bool tracked = false;  // the meta had a tracked target
   // The task was SEARCH: only the yaw rate is asked for, a turn in place to find the target.
   bool searching = false;
+  // The UAV is near the rotor: hold position there, not merely a zero velocity.
+  bool near_rotor = false;
   double forward = 0.0, right = 0.0, down = 0.0;  // m/s, body frame
   double yaw_rate = 0.0;                          // deg/s, > 0 turns right
 };
@@ -63,7 +79,9 @@ struct SessionEvent {
     kAttitude,
     kStatusText,
     kCommandAck,
-    kSearchExhausted  // SEARCH turned max_search_turns without a target: holding
+    kSearchExhausted,  // SEARCH turned max_search_turns without a target: holding
+    kBackingAway,      // lost near the rotor: backing away along the approach
+    kBackedAway        // ... and back where it came near the rotor: searching there
   };
   explicit SessionEvent(Kind k) : kind(k) {}
   Kind kind;
@@ -76,11 +94,12 @@ struct SessionEvent {
   std::uint16_t command = 0;  // kCommandAck
   std::uint8_t result = 0;
   double search_turns = 0.0;  // kSearchExhausted
+  double path_m = 0.0;        // kBackingAway: the way back's length
 };
 
 // What went out in the last tick, for logs and tests.
-// kTurn: zero velocity, the yaw rate of a search.
-enum class SetpointKind { kNone, kMotion, kTurn, kHold };
+// kTurn: zero velocity, the yaw rate of a search. kBackAway: a position on the way back.
+enum class SetpointKind { kNone, kMotion, kTurn, kHold, kBackAway };
 
 class AutopilotSession {
  public:
@@ -110,16 +129,27 @@ class AutopilotSession {
   std::uint64_t motion_setpoints() const { return motion_; }
   std::uint64_t hold_setpoints() const { return holds_; }
   std::uint64_t turn_setpoints() const { return turns_; }
+  // Holds and turns sent as position set-points (near the rotor).
+  std::uint64_t position_setpoints() const { return positions_; }
+  std::uint64_t backoff_setpoints() const { return backoffs_; }
   // How far SEARCH has turned since a target was last tracked, in full turns.
   double search_turns() const { return search_deg_ / 360.0; }
 
  private:
+  // An empty set-point addressed to the autopilot, stamped `now_s`.
+  mavlink::SetPositionTargetLocalNed setpoint_to_autopilot(double now_s) const;
   // Encodes one set-point of `kind` from `c` (clamped; a hold ignores it) and counts it.
   SetpointKind send_setpoint(SetpointKind kind, const VisionCommand& c, double now_s,
                              std::vector<std::uint8_t>& out);
   SetpointKind encode_hold(double now_s, std::vector<std::uint8_t>& out);
   // The search's next turn set-point, or a hold once it has turned its limit.
   SetpointKind search_turn(double now_s, std::vector<std::uint8_t>& out);
+  bool position_known(double now_s) const {
+    return position_s_ >= 0.0 && now_s - position_s_ <= params_.position_timeout_s;
+  }
+  // Lost near the rotor: whether to back away now, and its next set-point if so.
+  bool backing_away(double now_s);
+  SetpointKind back_away(double now_s, std::vector<std::uint8_t>& out);
   void check_heartbeat(double now_s);
 
   SessionParams params_;
@@ -136,7 +166,16 @@ class AutopilotSession {
   bool armed_ = false;
   bool have_mode_ = false;
   std::deque<SessionEvent> events_;
-  std::uint64_t motion_ = 0, holds_ = 0, turns_ = 0;
+  std::uint64_t motion_ = 0, holds_ = 0, turns_ = 0, positions_ = 0, backoffs_ = 0;
+  // The autopilot's latest position (north-east-down, m), and when it came; where a hold near
+  // the rotor keeps the UAV, once one began.
+  float position_ned_[3] = {0.0f, 0.0f, 0.0f};
+  double position_s_ = -1.0;
+  bool holding_point_ = false;
+  float hold_ned_[3] = {0.0f, 0.0f, 0.0f};
+  ApproachPath path_;
+  double lost_near_since_s_ = -1.0, backoff_since_s_ = -1.0;
+  bool backed_off_ = false;
   // The search since a target was last tracked: degrees turned, when the last turn went out.
   double search_deg_ = 0.0, last_turn_s_ = -1.0;
   bool search_exhausted_ = false;

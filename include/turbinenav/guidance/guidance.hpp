@@ -6,11 +6,17 @@
 //   T2      |relative yaw| above tolerance: move sideways to reduce it;
 //   T3      farther or nearer than the desired distance: move along the axis;
 //   ARRIVED hold.
+// Over all of them, the clearance from the rotor's disc (rotor_clearance.hpp):
+// no task closes in where the worst pose within clearance_sigmas of the
+// estimate is nearer the disc than min_clearance_m, and there the UAV backs
+// away at walking pace.
 // Commands are in the body frame (forward, right, down in m/s; yaw rate in
 // deg/s, positive turning right). No translation without fresh vision.
 #pragma once
 
 #include <cmath>
+
+#include "turbinenav/guidance/rotor_clearance.hpp"
 
 namespace turbinenav {
 
@@ -65,6 +71,18 @@ struct GuidanceParams {
   double max_forward = 2.0, max_lateral = 1.5, max_vertical = 1.0;  // m/s
   double max_yaw_rate = 20.0;                                       // deg/s
   double search_yaw_rate = 12.0;                                    // deg/s
+  // The rotor's disc, and the distance kept from it by the worst pose within clearance_sigmas
+  // of the range and yaw known (measured, else held). The navigator sets the disc from its
+  // data sheet, and the clearance from it where this is 0 (default_min_clearance).
+  RotorDisc rotor;
+  double min_clearance_m = 0.0;
+  double clearance_sigmas = 3.0;
+  double retreat_speed = 0.5;  // m/s: backing away from the disc, on fresh vision only
+  // Within this factor of the desired distance, by the last range known, the UAV is near the
+  // rotor: there every hold must be a position hold (the sink's session), since a gust that
+  // drags a zero velocity's target along carries the UAV toward the blades. Kept while the
+  // track is lost: holding or turning in place does not take the UAV away.
+  double hold_position_within = 1.5;
 };
 
 // What the guidance knows of the frame.
@@ -73,6 +91,7 @@ struct GuidanceInput {
   bool fresh = false;               // this frame's detection updated it
   double hub_x = NAN, hub_y = NAN;  // tracked hub, pixels
   double distance_m = NAN;          // filtered; NaN when unknown
+  double distance_sigma_m = NAN;
   // The tracked hub's tower was measured, its range not known now but held on from before by
   // the UAV's expected motion (the track unbroken since); NaN when not. It confirms the turbine
   // for T1 and T2, and T3 approaches on it only to held_sigmas short of the desired distance.
@@ -107,8 +126,13 @@ class Guidance {
   // The aim point's height at the last step, a fraction of the frame (aim_y, or low_aim_y as
   // far as aim_room_widths allows).
   double aim_y() const { return aim_y_; }
+  // The worst pose's clearance from the rotor's disc at the last step (NaN: no range known).
+  double worst_clearance_m() const { return worst_clearance_m_; }
+  // Near the rotor by the last range known (hold_position_within).
+  bool near_rotor() const { return near_rotor_; }
   void reset() {
     task_ = Task::kSearch, last_side_ = 1.0, aim_low_ = false, peek_since_s_ = NAN;
+    near_rotor_ = false;
     aim_y_ = params_.aim_y;
   }
 
@@ -119,6 +143,11 @@ class Guidance {
   bool aim_low_ = false;       // a range had to be held far out since the last reset
   double peek_since_s_ = NAN;  // when the peek began; NaN when none since a yaw was measured
   double aim_y_ = GuidanceParams{}.aim_y;
+  double worst_clearance_m_ = NAN;
+  bool near_rotor_ = false;
+
+  // Limits `cmd`'s approach to what keeps the clearance, and backs away where it is not kept.
+  void keep_clearance(const GuidanceInput& in, Command& cmd);
 };
 
 }  // namespace turbinenav

@@ -19,10 +19,15 @@ constexpr std::uint8_t kAutopilotInvalid = 8;
 constexpr std::uint8_t kModeFlagCustomModeEnabled = 1;
 constexpr std::uint8_t kModeFlagSafetyArmed = 128;
 constexpr std::uint8_t kStateActive = 4;
+constexpr std::uint8_t kFrameLocalNed = 1;
 constexpr std::uint8_t kFrameBodyOffsetNed = 9;
 constexpr std::uint32_t kCopterModeGuided = 4;  // ArduCopter's custom_mode for GUIDED
 // Velocity and yaw rate only (DESIGN.md): ignore position, acceleration and yaw.
 constexpr std::uint16_t kTypeMaskVelocityYawRate = 0x05C7;
+// Position and yaw rate: ignore velocity, acceleration and yaw. ArduCopter GUIDED flies to the
+// position and turns at the rate (a yaw rate of 0 keeps the heading, where an ignored one would
+// let WP_YAW_BEHAVIOR turn the nose toward the point).
+constexpr std::uint16_t kTypeMaskPositionYawRate = 0x05F8;
 
 struct Heartbeat {
   static constexpr std::uint32_t kId = 0;
@@ -39,6 +44,16 @@ struct Attitude {
   std::uint32_t time_boot_ms = 0;
   float roll = 0, pitch = 0, yaw = 0;  // rad
   float rollspeed = 0, pitchspeed = 0, yawspeed = 0;
+};
+
+// The autopilot's EKF position and velocity, north-east-down from its origin.
+struct LocalPositionNed {
+  static constexpr std::uint32_t kId = 32;
+  static constexpr std::uint8_t kCrcExtra = 185;
+  static constexpr std::uint8_t kLength = 28;
+  std::uint32_t time_boot_ms = 0;
+  float x = 0, y = 0, z = 0;     // m
+  float vx = 0, vy = 0, vz = 0;  // m/s
 };
 
 struct CommandAck {
@@ -81,6 +96,7 @@ std::optional<std::uint8_t> crc_extra(std::uint32_t msgid);
 // Full-length payloads (before MAVLink 2's zero truncation).
 std::vector<std::uint8_t> pack(const Heartbeat& m);
 std::vector<std::uint8_t> pack(const Attitude& m);
+std::vector<std::uint8_t> pack(const LocalPositionNed& m);
 std::vector<std::uint8_t> pack(const CommandAck& m);
 std::vector<std::uint8_t> pack(const SetPositionTargetLocalNed& m);
 std::vector<std::uint8_t> pack(const StatusText& m);
@@ -88,6 +104,7 @@ std::vector<std::uint8_t> pack(const StatusText& m);
 // From a payload of any length (a truncated one reads as zero-extended).
 Heartbeat unpack_heartbeat(const std::vector<std::uint8_t>& payload);
 Attitude unpack_attitude(const std::vector<std::uint8_t>& payload);
+LocalPositionNed unpack_local_position(const std::vector<std::uint8_t>& payload);
 CommandAck unpack_command_ack(const std::vector<std::uint8_t>& payload);
 SetPositionTargetLocalNed unpack_set_position_target(const std::vector<std::uint8_t>& payload);
 StatusText unpack_status_text(const std::vector<std::uint8_t>& payload);

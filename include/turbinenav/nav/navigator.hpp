@@ -120,7 +120,14 @@ struct NavFrame {
   Task task = Task::kSearch;
   Command command;
   double aim_y = 0.5;  // where the guidance aims the hub now, a fraction of the height
+  // The worst pose's distance from the rotor's disc (guidance.hpp); NaN with no range known.
+  double worst_clearance_m = NAN;
+  bool near_rotor = false;  // holds must be position holds (GuidanceParams::hold_position_within)
 };
+
+// The guidance's parameters as the navigator runs them: its rotor disc from the data sheet,
+// and the data sheet's clearance where none is set.
+GuidanceParams guidance_params(const NavigatorParams& params);
 
 class Navigator {
  public:

@@ -63,6 +63,8 @@ struct LoopResult {
   double time_s = 0.0;                                 // simulated time at the end
   double final_distance_m = 0.0, final_yaw_deg = 0.0;  // truth at the end
   double min_blade_clearance_m = 1e9;                  // closest the UAV came to any blade
+  // ... and to the disc the blades sweep, by the truth (rotor_clearance.hpp)
+  double min_disc_clearance_m = 1e9;
   Task final_task = Task::kSearch;
   int frames = 0, detections = 0;
   bool search_exhausted = false;  // the session gave up a search and held
@@ -78,6 +80,15 @@ struct LoopFlight {
   std::uint64_t seed = 0;  // the vehicle's gusts and the sensor's noise
 };
 std::vector<LoopFlight> random_loop_flights(int count, std::uint64_t series_seed = 2026);
+
+// The near-inspection series: flight `index` of random_loop_flights' series 4141 seen through a
+// 70 deg lens, the camera up to 70 deg off the hub at the start, the inspection point 20 m out
+// (even index) or 30 m (odd), gusts of 0, 1, 2 and 3 m/s in turn.
+struct NearFlight {
+  LoopFlight flight;
+  LoopParams params;
+};
+std::vector<NearFlight> near_inspection_flights(int count);
 
 // `scene` gives the turbine, world, camera intrinsics and sensor; its pose is the vehicle's.
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
