@@ -1,6 +1,7 @@
 executable('turbinenav-render', 'render_scene.cpp', dependencies : [core_dep])
 executable('turbinenav-demo', 'demo.cpp', dependencies : [core_dep])
 fly = executable('turbinenav-fly', 'fly.cpp', dependencies : [core_dep])
+accuracy_tool = executable('turbinenav-accuracy', 'accuracy.cpp', dependencies : [core_dep])
 
 # A sample flight and its plots (the paper's Figs. 1, 8 and 9).
 python3 = find_program('/usr/bin/python3', required : false)

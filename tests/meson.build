@@ -66,6 +66,15 @@ test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
     dependencies : [support_dep]),
   suite : 'accuracy', timeout : 900, verbose : true)
 
+# The real photographs of ../shared/realdev (beside the source tree, never copied into it), through
+# the accuracy program: 12 % of them today have the hub within 10 px, the floor this guards; the
+# aim is 80 % (README: Accuracy).
+realdev = meson.project_source_root() / '..' / 'shared' / 'realdev'
+if import('fs').exists(realdev / 'labels.csv')
+  test('accuracy-real', accuracy_tool, args : ['--set', realdev, '--floor', '0.12'],
+    suite : 'accuracy', timeout : 300, verbose : true)
+endif
+
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
 # both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests.
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
