@@ -60,8 +60,8 @@ bool read_labels(const std::string& path, std::vector<Label>& labels) {
   auto column = [&](const char* name) {
     return static_cast<int>(std::find(header.begin(), header.end(), name) - header.begin());
   };
-  const int file = column("file"), x = column("hub_x"), y = column("hub_y"),
-            view = column("view"), turbines = column("turbines_in_view");
+  const int file = column("file"), x = column("hub_x"), y = column("hub_y"), view = column("view"),
+            turbines = column("turbines_in_view");
   const int need = std::max({file, x, y, view, turbines});
   if (need >= static_cast<int>(header.size())) return false;
   while (std::getline(in, line)) {
@@ -79,8 +79,9 @@ bool read_labels(const std::string& path, std::vector<Label>& labels) {
   return !labels.empty();
 }
 
-// The hub the navigator tracks after `frames` frames of `bgr` at 10 Hz, NaN if none.
-cv::Point2d hover(const cv::Mat& bgr, double hfov_deg, int frames) {
+// The hub the navigator tracks after `frames` frames of `bgr` at 10 Hz, NaN if none; why the
+// last frame's recognition found none in `failure`.
+cv::Point2d hover(const cv::Mat& bgr, double hfov_deg, int frames, const char*& failure) {
   Navigator navigator;
   cv::Mat grey, chroma, scratch;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
@@ -92,6 +93,7 @@ cv::Point2d hover(const cv::Mat& bgr, double hfov_deg, int frames) {
   NavFrame f;
   for (int i = 0; i < frames; ++i)
     f = navigator.process(grey, 0.1 * i, 0.0, 0.0, camera, 0.0, colour);
+  failure = to_string(navigator.detection().failure);
   if (!f.tracking()) return {NAN, NAN};
   return {f.hub.x(), f.hub.y()};
 }
@@ -108,8 +110,8 @@ double quantile(std::vector<double> v, double q) {
 }
 
 void print(const std::map<std::string, Row>& rows, const std::vector<std::string>& order) {
-  std::printf("%-20s %6s %10s %13s %14s %11s\n", "condition", "images", "hub given",
-              "within 10 px", "median error", "p95 error");
+  std::printf("%-20s %6s %10s %13s %14s %11s\n", "condition", "images", "hub given", "within 10 px",
+              "median error", "p95 error");
   for (const std::string& name : order) {
     const auto it = rows.find(name);
     if (it == rows.end()) continue;
@@ -118,8 +120,8 @@ void print(const std::map<std::string, Row>& rows, const std::vector<std::string
     std::vector<double> given;
     for (const double e : r.errors)
       if (std::isfinite(e)) given.push_back(e);
-    std::printf("%-20s %6d %10zu %6d (%3.0f%%) %11.1f px %8.1f px\n", name.c_str(), n,
-                given.size(), r.within, 100.0 * r.within / std::max(n, 1), quantile(given, 0.5),
+    std::printf("%-20s %6d %10zu %6d (%3.0f%%) %11.1f px %8.1f px\n", name.c_str(), n, given.size(),
+                r.within, 100.0 * r.within / std::max(n, 1), quantile(given, 0.5),
                 quantile(given, 0.95));
   }
 }
@@ -167,12 +169,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), l.file.c_str());
       return 1;
     }
-    const cv::Point2d hub = hover(bgr, hfov_deg, 5);
-    const double error = std::isfinite(hub.x) ? std::hypot(hub.x - l.hub_x, hub.y - l.hub_y)
-                                              : INFINITY;
+    const char* failure = "";
+    const cv::Point2d hub = hover(bgr, hfov_deg, 5, failure);
+    const double error =
+        std::isfinite(hub.x) ? std::hypot(hub.x - l.hub_x, hub.y - l.hub_y) : INFINITY;
     if (list)
-      std::printf("%-16s %-8s %2d turbines: %s %.1f px\n", l.file.c_str(), l.view.c_str(),
-                  l.turbines, std::isfinite(error) ? "hub" : "none", error);
+      std::printf("%-16s %-8s %2d turbines: %s %.1f px (%s)\n", l.file.c_str(), l.view.c_str(),
+                  l.turbines, std::isfinite(error) ? "hub" : "none", error, failure);
     const std::string source = l.file.substr(0, l.file.find('_'));
     for (const std::string& name :
          {std::string("all"), std::string(l.row % 2 ? "check half (odd)" : "tune half (even)"),
