@@ -1,15 +1,23 @@
-// The accuracy of the hub's recognition on a set of labelled images that our
-// renderer did not make: real photographs (a folder with labels.csv and
-// images/, as ../shared/realdev holds them). Each image is hovered before a
-// navigator as the element would see it, five frames in a row, and the hub it
-// tracks at the last is compared with the label. Prints, by condition, the
-// images, how many gave a hub, how many within 10 px, and the median and 95th
-// percentile of the error where one was given; the even rows (the half to tune
-// on) and the odd rows (the half to check on) apart.
+// The accuracy of recognition and estimation on a labelled set of images that our renderer
+// did not make. Two kinds of set are read, each a folder with images/ and a CSV:
+//   - labels.csv: real photographs with a labelled hub pixel (../shared/realdev);
+//   - views.csv: rendered views with their whole truth (tests/data/blender, made by
+//     tests/blender/generate.py): hub pixel, range, relative yaw, the camera's attitude and the
+//     turbine's data sheet.
+// Each image is hovered before a navigator as the element would see it, five frames in a row
+// (the rendered ones with their data sheet, field of view and attitude), and what it tracks at
+// the last is compared with the truth. Prints, by condition: the images, how many gave a hub,
+// how many within 10 px, the hub error's median and 95th percentile where given; on rendered
+// sets also the range (given, median error) and the yaw (given, median error, sign right
+// where |yaw| >= 10 deg). The even rows (the half to tune on) and the odd rows (the half to
+// check on) are apart. Rendered views count only with the rotor centre in view and two blades.
 //
 //   turbinenav-accuracy --set DIR [--hfov DEG] [--floor FRACTION] [--list]
+//   turbinenav-accuracy --set DIR --check-truth
 //
 // Exit status 0, or 3 when the share within 10 px is below --floor, 1 on an error.
+// --check-truth only reads a rendered set's checks of its projected truth against the masks
+// rendered with it (mask_width_err_px, mask_axis_err_px) and fails (4) past 0.5 px.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,12 +37,7 @@ using namespace turbinenav;
 
 namespace {
 
-struct Label {
-  int row = 0;  // from 0, in the file's order
-  std::string file, view;
-  double hub_x = NAN, hub_y = NAN;
-  int turbines = 1;
-};
+using Row = std::map<std::string, std::string>;
 
 // The CSV's cells, a quoted cell's commas kept.
 std::vector<std::string> cells(const std::string& line) {
@@ -45,62 +48,80 @@ std::vector<std::string> cells(const std::string& line) {
       quoted = !quoted;
     else if (c == ',' && !quoted)
       out.emplace_back();
-    else
+    else if (c != '\r')
       out.back() += c;
   }
   return out;
 }
 
-// labels.csv: file, width, height, hub_x, hub_y, hub_r_px, tower_visible, turbines_in_view, view.
-bool read_labels(const std::string& path, std::vector<Label>& labels) {
+std::vector<Row> read_csv(const std::string& path) {
+  std::vector<Row> rows;
   std::ifstream in(path);
   std::string line;
-  if (!std::getline(in, line)) return false;
+  if (!std::getline(in, line)) return rows;
   const std::vector<std::string> header = cells(line);
-  auto column = [&](const char* name) {
-    return static_cast<int>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const int file = column("file"), x = column("hub_x"), y = column("hub_y"), view = column("view"),
-            turbines = column("turbines_in_view");
-  const int need = std::max({file, x, y, view, turbines});
-  if (need >= static_cast<int>(header.size())) return false;
   while (std::getline(in, line)) {
     const std::vector<std::string> c = cells(line);
-    if (static_cast<int>(c.size()) <= need) continue;
-    Label l;
-    l.row = static_cast<int>(labels.size());
-    l.file = c[file];
-    l.hub_x = std::atof(c[x].c_str());
-    l.hub_y = std::atof(c[y].c_str());
-    l.view = c[view];
-    l.turbines = std::atoi(c[turbines].c_str());
-    labels.push_back(l);
+    if (c.size() < header.size()) continue;
+    Row r;
+    for (std::size_t i = 0; i < header.size(); ++i)
+      r[header[i]] = c[i];
+    rows.push_back(r);
   }
-  return !labels.empty();
+  return rows;
 }
 
-// The hub the navigator tracks after `frames` frames of `bgr` at 10 Hz, NaN if none; why the
-// last frame's recognition found none in `failure`.
-cv::Point2d hover(const cv::Mat& bgr, double hfov_deg, int frames, const char*& failure) {
-  Navigator navigator;
+double number(const Row& r, const char* key, double fallback = NAN) {
+  const auto it = r.find(key);
+  return it == r.end() || it->second.empty() ? fallback : std::atof(it->second.c_str());
+}
+
+// What the navigator knows after `frames` frames of `bgr` at 10 Hz.
+struct Outcome {
+  cv::Point2d hub{NAN, NAN};  // tracked
+  double distance_m = NAN, yaw_deg = NAN;
+  const char* failure = "";  // why the last frame's recognition found no hub
+};
+
+Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames) {
+  NavigatorParams params;
+  if (truth.count("tower_top_diameter")) {
+    TurbineModel& t = params.turbine;
+    t.tower_top_diameter = number(truth, "tower_top_diameter");
+    t.tower_base_diameter = number(truth, "tower_base_diameter");
+    t.tower_height = number(truth, "tower_height");
+    t.hub_offset = number(truth, "hub_offset");
+    t.blade_length = number(truth, "blade_length");
+    t.spinner_diameter = number(truth, "spinner_diameter", 0.0);
+  }
+  Navigator navigator(params);
   cv::Mat grey, chroma, scratch;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  const Intrinsics camera = Intrinsics::from_hfov(bgr.cols, bgr.rows, hfov_deg);
+  const Intrinsics camera =
+      Intrinsics::from_hfov(bgr.cols, bgr.rows, number(truth, "hfov_deg", hfov_deg));
   const ChromaSource colour = [&]() -> const cv::Mat& {
     if (chroma.empty()) chroma_from_bgr(bgr, chroma, scratch);
     return chroma;
   };
+  const double roll = number(truth, "camera_roll_deg", 0.0);
+  const double pitch = number(truth, "camera_pitch_deg", 0.0);
   NavFrame f;
   for (int i = 0; i < frames; ++i)
-    f = navigator.process(grey, 0.1 * i, 0.0, 0.0, camera, 0.0, colour);
-  failure = to_string(navigator.detection().failure);
-  if (!f.tracking()) return {NAN, NAN};
-  return {f.hub.x(), f.hub.y()};
+    f = navigator.process(grey, 0.1 * i, roll, pitch, camera, 0.0, colour);
+  Outcome o;
+  o.failure = to_string(navigator.detection().failure);
+  if (!f.tracking()) return o;
+  o.hub = {f.hub.x(), f.hub.y()};
+  o.distance_m = f.distance_m;
+  o.yaw_deg = f.yaw_deg;
+  return o;
 }
 
-struct Row {
-  std::vector<double> errors;  // infinite where no hub was given
-  int within = 0;
+// One condition's figures.
+struct Figures {
+  std::vector<double> hub_px;  // infinite where no hub was given
+  std::vector<double> range_frac, yaw_deg;
+  int hubs = 0, within = 0, yaw_signs = 0, yaw_signs_right = 0;
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -109,21 +130,75 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-void print(const std::map<std::string, Row>& rows, const std::vector<std::string>& order) {
-  std::printf("%-20s %6s %10s %13s %14s %11s\n", "condition", "images", "hub given", "within 10 px",
-              "median error", "p95 error");
+double percent(int part, std::size_t whole) {
+  return whole ? 100.0 * part / static_cast<double>(whole) : NAN;
+}
+
+void print(const std::map<std::string, Figures>& figures, const std::vector<std::string>& order,
+           bool with_estimates) {
+  std::printf("%-22s %6s %9s %13s %10s %9s", "condition", "images", "hub given", "within 10 px",
+              "median px", "p95 px");
+  if (with_estimates)
+    std::printf(" %12s %10s %10s %10s %12s", "range given", "median %", "yaw given", "median deg",
+                "sign right");
+  std::printf("\n");
   for (const std::string& name : order) {
-    const auto it = rows.find(name);
-    if (it == rows.end()) continue;
-    const Row& r = it->second;
-    const int n = static_cast<int>(r.errors.size());
+    const auto it = figures.find(name);
+    if (it == figures.end()) continue;
+    const Figures& f = it->second;
     std::vector<double> given;
-    for (const double e : r.errors)
+    for (const double e : f.hub_px)
       if (std::isfinite(e)) given.push_back(e);
-    std::printf("%-20s %6d %10zu %6d (%3.0f%%) %11.1f px %8.1f px\n", name.c_str(), n, given.size(),
-                r.within, 100.0 * r.within / std::max(n, 1), quantile(given, 0.5),
+    std::printf("%-22s %6zu %9d %6d (%3.0f%%) %10.2f %9.2f", name.c_str(), f.hub_px.size(), f.hubs,
+                f.within, percent(f.within, f.hub_px.size()), quantile(given, 0.5),
                 quantile(given, 0.95));
+    if (with_estimates)
+      std::printf(" %5zu (%3.0f%%) %10.2f %3zu (%3.0f%%) %10.2f %5d of %3d", f.range_frac.size(),
+                  percent(static_cast<int>(f.range_frac.size()), f.hubs),
+                  100.0 * quantile(f.range_frac, 0.5), f.yaw_deg.size(),
+                  percent(static_cast<int>(f.yaw_deg.size()), f.hubs), quantile(f.yaw_deg, 0.5),
+                  f.yaw_signs_right, f.yaw_signs);
+    std::printf("\n");
   }
+}
+
+// The conditions an image belongs to, beyond "all" and its half.
+std::vector<std::string> conditions(const Row& r, bool rendered) {
+  if (!rendered) {
+    const std::string file = r.at("file");
+    return {number(r, "turbines_in_view", 1) > 1 ? "several turbines" : "one turbine",
+            "view " + r.at("view"), "source " + file.substr(0, file.find('_'))};
+  }
+  const double d = number(r, "distance_tower_m"), yaw = std::abs(number(r, "yaw_deg"));
+  return {d < 30   ? "range 15-30 m"
+          : d < 60 ? "range 30-60 m"
+                   : "range 60-120 m",
+          yaw < 20   ? "|yaw| < 20"
+          : yaw < 45 ? "|yaw| 20-45"
+                     : "|yaw| 45-70",
+          "design " + r.at("design"), "sky " + r.at("sky"), "ground " + r.at("ground")};
+}
+
+// The rendered truth checked against the masks rendered with it: every check within 0.5 px.
+int check_projected_truth(const std::vector<Row>& rows) {
+  int checked = 0, bad = 0;
+  double worst_width = 0.0, worst_axis = 0.0;
+  for (const Row& r : rows) {
+    const double width = number(r, "mask_width_err_px"), axis = number(r, "mask_axis_err_px");
+    if (!std::isfinite(width) || !std::isfinite(axis)) continue;
+    ++checked;
+    worst_width = std::max(worst_width, std::abs(width));
+    worst_axis = std::max(worst_axis, std::abs(axis));
+    if (std::abs(width) > 0.5 || std::abs(axis) > 0.5) {
+      std::printf("%s: the tower's mask is %.3f px wider and %.3f px right of its projection\n",
+                  r.at("file").c_str(), width, axis);
+      ++bad;
+    }
+  }
+  std::printf("projected truth against the masks: %d views checked, worst %.3f px in width, "
+              "%.3f px in the axis\n",
+              checked, worst_width, worst_axis);
+  return checked > 0 && bad == 0 ? 0 : 4;
 }
 
 }  // namespace
@@ -131,11 +206,13 @@ void print(const std::map<std::string, Row>& rows, const std::vector<std::string
 int main(int argc, char** argv) {
   std::string set;
   double hfov_deg = 60.0, floor = 0.0;
-  bool list = false;
+  bool list = false, check_truth = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--list") {
       list = true;
+    } else if (a == "--check-truth") {
+      check_truth = true;
     } else if (i + 1 < argc && a == "--set") {
       set = argv[++i];
     } else if (i + 1 < argc && a == "--hfov") {
@@ -147,46 +224,65 @@ int main(int argc, char** argv) {
       break;
     }
   }
-  std::vector<Label> labels;
-  if (set.empty() || !read_labels(set + "/labels.csv", labels)) {
+  std::vector<Row> rows = read_csv(set + "/labels.csv");
+  const bool rendered = rows.empty();
+  if (rendered) rows = read_csv(set + "/views.csv");
+  if (set.empty() || rows.empty()) {
     std::fprintf(stderr,
                  "usage: %s --set DIR [--hfov DEG] [--floor FRACTION] [--list]\n"
-                 "DIR holds labels.csv (file, hub_x, hub_y, turbines_in_view, view) and images/\n",
+                 "DIR holds images/ and labels.csv (real photographs: file, hub_x, hub_y, "
+                 "turbines_in_view, view) or views.csv (rendered, with their truth)\n",
                  argv[0]);
     return set.empty() ? 2 : 1;
   }
-  std::map<std::string, Row> rows;
-  std::vector<std::string> order = {"all", "tune half (even)", "check half (odd)", "one turbine",
-                                    "several turbines"};
-  auto add = [&](const std::string& name, double error) {
-    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
-    rows[name].errors.push_back(error);
-    rows[name].within += error <= 10.0;
-  };
-  for (const Label& l : labels) {
-    const cv::Mat bgr = cv::imread(set + "/images/" + l.file, cv::IMREAD_COLOR);
+  if (check_truth) return check_projected_truth(rows);
+  std::map<std::string, Figures> figures;
+  std::vector<std::string> order = {"all", "tune half (even)", "check half (odd)"};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    // A rendered view counts with the rotor centre and two blades in it, as the targets say.
+    if (rendered && (number(r, "hub_in_view") != 1 || number(r, "blades_in_view") < 2)) continue;
+    const cv::Mat bgr = cv::imread(set + "/images/" + r.at("file"), cv::IMREAD_COLOR);
     if (bgr.empty()) {
-      std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), l.file.c_str());
+      std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), r.at("file").c_str());
       return 1;
     }
-    const char* failure = "";
-    const cv::Point2d hub = hover(bgr, hfov_deg, 5, failure);
-    const double error =
-        std::isfinite(hub.x) ? std::hypot(hub.x - l.hub_x, hub.y - l.hub_y) : INFINITY;
+    const Outcome o = hover(bgr, r, hfov_deg, 5);
+    const double error = std::isfinite(o.hub.x) ? std::hypot(o.hub.x - number(r, "hub_x"),
+                                                             o.hub.y - number(r, "hub_y"))
+                                                : INFINITY;
+    const double truth_m = number(r, "distance_tower_m"), truth_yaw = number(r, "yaw_deg");
     if (list)
-      std::printf("%-16s %-8s %2d turbines: %s %.1f px (%s)\n", l.file.c_str(), l.view.c_str(),
-                  l.turbines, std::isfinite(error) ? "hub" : "none", error, failure);
-    const std::string source = l.file.substr(0, l.file.find('_'));
-    for (const std::string& name :
-         {std::string("all"), std::string(l.row % 2 ? "check half (odd)" : "tune half (even)"),
-          std::string(l.turbines > 1 ? "several turbines" : "one turbine"), "view " + l.view,
-          "source " + source})
-      add(name, error);
+      std::printf("%-16s hub %s %.1f px, range %.1f m (%.1f), yaw %.1f deg (%.1f) (%s)\n",
+                  r.at("file").c_str(), std::isfinite(error) ? "given" : "none", error,
+                  o.distance_m, truth_m, o.yaw_deg, truth_yaw, o.failure);
+    std::vector<std::string> names = {"all", k % 2 ? "check half (odd)" : "tune half (even)"};
+    for (const std::string& c : conditions(r, rendered))
+      names.push_back(c);
+    for (const std::string& name : names) {
+      if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+      Figures& f = figures[name];
+      f.hub_px.push_back(error);
+      f.hubs += std::isfinite(error);
+      f.within += error <= 10.0;
+      if (!std::isfinite(error)) continue;
+      if (std::isfinite(o.distance_m)) f.range_frac.push_back(std::abs(o.distance_m / truth_m - 1));
+      if (std::isfinite(o.yaw_deg)) {
+        f.yaw_deg.push_back(std::abs(o.yaw_deg - truth_yaw));
+        if (std::abs(truth_yaw) >= 10.0) {
+          ++f.yaw_signs;
+          f.yaw_signs_right += (o.yaw_deg > 0) == (truth_yaw > 0);
+        }
+      }
+    }
   }
-  print(rows, order);
-  const Row& all = rows["all"];
-  const double share = static_cast<double>(all.within) / all.errors.size();
-  std::printf("real photographs: hub within 10 px on %d of %zu (%.0f %%)\n", all.within,
-              all.errors.size(), 100.0 * share);
+  std::sort(order.begin() + 3, order.end());
+  print(figures, order, rendered);
+  const Figures& all = figures["all"];
+  const double share =
+      all.hub_px.empty() ? 0.0 : static_cast<double>(all.within) / all.hub_px.size();
+  std::printf("%s: hub within 10 px on %d of %zu (%.0f %%)\n",
+              rendered ? "rendered views" : "real photographs", all.within, all.hub_px.size(),
+              100.0 * share);
   return share + 1e-9 < floor ? 3 : 0;
 }

@@ -75,6 +75,15 @@ if import('fs').exists(realdev / 'labels.csv')
     suite : 'accuracy', timeout : 300, verbose : true)
 endif
 
+# The views Blender rendered (tests/data/blender, made by scripts/render-blender-set.sh): their
+# projected truth against the masks rendered with them, and the accuracy program on them, which
+# fails below today's share of hubs within 10 px (33 %); the aims are in the README.
+blender_set = meson.project_source_root() / 'tests' / 'data' / 'blender'
+test('blender-truth', accuracy_tool, args : ['--set', blender_set, '--check-truth'],
+  suite : 'accuracy', timeout : 60)
+test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.31'],
+  suite : 'accuracy', timeout : 600, verbose : true)
+
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
 # both cores, but under the sanitizers (scripts/sanitize.sh) it flies one, beside other tests.
 closed_loop = executable('test-closed-loop', 'sim/test_closed_loop.cpp',
