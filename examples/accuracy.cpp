@@ -195,9 +195,10 @@ int check_projected_truth(const std::vector<Row>& rows) {
       ++bad;
     }
   }
-  std::printf("projected truth against the masks: %d views checked, worst %.3f px in width, "
-              "%.3f px in the axis\n",
-              checked, worst_width, worst_axis);
+  std::printf(
+      "projected truth against the masks: %d views checked, worst %.3f px in width, "
+      "%.3f px in the axis\n",
+      checked, worst_width, worst_axis);
   return checked > 0 && bad == 0 ? 0 : 4;
 }
 
