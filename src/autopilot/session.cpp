@@ -45,17 +45,12 @@ bool AutopilotSession::guided_and_armed(double now_s) const {
   return autopilot_alive(now_s) && have_mode_ && armed_ && custom_mode_ == kCopterModeGuided;
 }
 
-SetPositionTargetLocalNed AutopilotSession::setpoint_to_autopilot(double now_s) const {
+SetpointKind AutopilotSession::send_setpoint(SetpointKind kind, const VisionCommand& c,
+                                             double now_s, std::vector<std::uint8_t>& out) {
   SetPositionTargetLocalNed sp;
   sp.time_boot_ms = static_cast<std::uint32_t>(std::max(0.0, (now_s - boot_s_) * 1000.0));
   sp.target_system = params_.target_system;
   sp.target_component = params_.target_component;
-  return sp;
-}
-
-SetpointKind AutopilotSession::send_setpoint(SetpointKind kind, const VisionCommand& c,
-                                             double now_s, std::vector<std::uint8_t>& out) {
-  SetPositionTargetLocalNed sp = setpoint_to_autopilot(now_s);
   sp.coordinate_frame = kFrameBodyOffsetNed;
   sp.type_mask = kTypeMaskVelocityYawRate;
   if (kind == SetpointKind::kMotion) {
@@ -63,17 +58,32 @@ SetpointKind AutopilotSession::send_setpoint(SetpointKind kind, const VisionComm
     sp.vx = static_cast<float>(clamp_abs(c.forward, params_.max_forward));
     sp.vy = static_cast<float>(clamp_abs(c.right, params_.max_lateral));
     sp.vz = static_cast<float>(clamp_abs(c.down, params_.max_vertical));
-  } else if (command_.near_rotor && position_known(now_s)) {
-    if (!holding_point_) std::copy(position_ned_, position_ned_ + 3, hold_ned_);
+  } else if (kind == SetpointKind::kBackAway || (command_.near_rotor && position_known(now_s))) {
+    if (!holding_point_) hold_ned_ = position_ned_;
     holding_point_ = true;
     sp.coordinate_frame = kFrameLocalNed;
     sp.type_mask = kTypeMaskPositionYawRate;
-    sp.x = hold_ned_[0], sp.y = hold_ned_[1], sp.z = hold_ned_[2];
+    sp.x = static_cast<float>(hold_ned_[0]);
+    sp.y = static_cast<float>(hold_ned_[1]);
+    sp.z = static_cast<float>(hold_ned_[2]);
     ++positions_;
   }
   if (kind == SetpointKind::kTurn || kind == SetpointKind::kMotion)
     sp.yaw_rate = static_cast<float>(deg2rad(clamp_abs(c.yaw_rate, params_.max_yaw_rate)));
-  ++(kind == SetpointKind::kMotion ? motion_ : kind == SetpointKind::kTurn ? turns_ : holds_);
+  switch (kind) {
+    case SetpointKind::kMotion:
+      ++motion_;
+      break;
+    case SetpointKind::kTurn:
+      ++turns_;
+      break;
+    case SetpointKind::kBackAway:
+      ++backoffs_;
+      break;
+    default:
+      ++holds_;
+      break;
+  }
   encoder_.encode(sp, out);
   return kind;
 }
@@ -110,12 +120,12 @@ SetpointKind AutopilotSession::tick(double now_s, std::vector<std::uint8_t>& out
   if (params_.require_guided && !guided_and_armed(now_s)) return SetpointKind::kNone;
   const bool fresh = command_.time_s >= 0.0 && now_s - command_.time_s <= params_.command_timeout_s;
   if (fresh && command_.tracked) {
-    search_deg_ = 0.0, last_turn_s_ = -1.0, search_exhausted_ = false;
+    restart_search();
     lost_near_since_s_ = backoff_since_s_ = -1.0, backed_off_ = false;
     if (!command_.near_rotor)
       path_.clear();
     else if (position_known(now_s))
-      path_.record({position_ned_[0], position_ned_[1], position_ned_[2]});
+      path_.record(position_ned_);
     return send_setpoint(SetpointKind::kMotion, command_, now_s, out);
   }
   if (fresh && backing_away(now_s)) return back_away(now_s, out);
@@ -141,24 +151,15 @@ SetpointKind AutopilotSession::back_away(double now_s, std::vector<std::uint8_t>
     events_.push_back(e);
   }
   const double back_m = params_.backoff_speed * (now_s - backoff_since_s_);
-  const ApproachPath::Point p = path_.back_along(back_m);
-  for (int i = 0; i < 3; ++i)
-    hold_ned_[i] = static_cast<float>(p[i]);
+  hold_ned_ = path_.back_along(back_m);
   holding_point_ = true;
   if (back_m >= path_.length_m()) {
     // Back where it came near: it searches there anew, then holds.
     backed_off_ = true;
-    search_deg_ = 0.0, last_turn_s_ = -1.0, search_exhausted_ = false;
+    restart_search();
     events_.push_back(SessionEvent(SessionEvent::Kind::kBackedAway));
   }
-  SetPositionTargetLocalNed sp = setpoint_to_autopilot(now_s);
-  sp.coordinate_frame = kFrameLocalNed;
-  sp.type_mask = kTypeMaskPositionYawRate;
-  sp.x = hold_ned_[0], sp.y = hold_ned_[1], sp.z = hold_ned_[2];
-  encoder_.encode(sp, out);
-  ++positions_;
-  ++backoffs_;
-  return SetpointKind::kBackAway;
+  return send_setpoint(SetpointKind::kBackAway, VisionCommand{}, now_s, out);
 }
 
 SetpointKind AutopilotSession::search_turn(double now_s, std::vector<std::uint8_t>& out) {
@@ -236,7 +237,7 @@ void AutopilotSession::receive(const std::uint8_t* data, std::size_t n, double n
       case LocalPositionNed::kId: {
         const LocalPositionNed p = unpack_local_position(f.payload);
         if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-          position_ned_[0] = p.x, position_ned_[1] = p.y, position_ned_[2] = p.z;
+          position_ned_ = {p.x, p.y, p.z};
           position_s_ = now_s;
         }
         break;

@@ -39,9 +39,8 @@ Command Guidance::step(const GuidanceInput& in) {
     cmd.yaw_rate = std::min(p.search_yaw_rate, p.max_yaw_rate) * last_side_;
     return cmd;
   }
-  const double range_known = std::isfinite(in.distance_m) ? in.distance_m : in.held_distance_m;
-  if (std::isfinite(range_known))
-    near_rotor_ = range_known < p.hold_position_within * p.desired_distance_m;
+  if (std::isfinite(in.range_known_m()))
+    near_rotor_ = in.range_known_m() < p.hold_position_within * p.desired_distance_m;
   // How far a held range, held_sigmas shorter, is still beyond the desired distance (NaN when
   // none is held): T3 approaches on it, and the aim rises on it.
   const double held_beyond = in.held_distance_m - p.held_sigmas * in.held_distance_sigma_m -
@@ -149,14 +148,9 @@ Command Guidance::step(const GuidanceInput& in) {
 
 void Guidance::keep_clearance(const GuidanceInput& in, Command& cmd) {
   const GuidanceParams& p = params_;
-  const bool measured = std::isfinite(in.distance_m);
-  const double range = measured ? in.distance_m : in.held_distance_m;
-  const double range_sigma = measured ? in.distance_sigma_m : in.held_distance_sigma_m;
-  const bool yaw_known = std::isfinite(in.yaw_deg);
-  const double yaw = yaw_known ? in.yaw_deg : in.held_yaw_deg;
-  const double yaw_sigma = yaw_known ? in.yaw_sigma_deg : in.held_yaw_sigma_deg;
   worst_clearance_m_ =
-      worst_clearance(p.rotor, range, range_sigma, yaw, yaw_sigma, p.clearance_sigmas);
+      worst_clearance(p.rotor, in.range_known_m(), in.range_known_sigma_m(), in.yaw_known_deg(),
+                      in.yaw_known_sigma_deg(), p.clearance_sigmas);
   if (!std::isfinite(worst_clearance_m_) || !(p.min_clearance_m > 0.0)) return;
   const double room = worst_clearance_m_ - p.min_clearance_m;
   if (room < 0.0) {

@@ -386,9 +386,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.width = camera.width;
   in.height = camera.height;
   in.focal_px = camera.fx;
-  const double known_range = std::isfinite(in.distance_m) ? in.distance_m : in.held_distance_m;
-  if (known_range > 0.0)
-    in.tower_width_px = params_.turbine.tower_top_width_px(camera.fx, known_range);
+  if (in.range_known_m() > 0.0)
+    in.tower_width_px = params_.turbine.tower_top_width_px(camera.fx, in.range_known_m());
   in.time_s = time_s;
   f.command = guidance_.step(in);
   f.task = guidance_.task();

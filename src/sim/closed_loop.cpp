@@ -49,19 +49,23 @@ std::vector<NearFlight> near_inspection_flights(int count) {
   return near;
 }
 
-namespace {
-
-// mavlinksink's I/O thread and turbinesrc's socket, on the simulation's clock: what the
-// autopilot says reaches the session, and the set-point the session schedules reaches the
-// autopilot, at `now_s`.
-SetpointKind exchange(SimulatedAutopilot& autopilot, AutopilotSession& session, double now_s,
-                      LoopResult& result) {
-  std::vector<std::uint8_t> bytes;
+SetpointKind exchange_mavlink(SimulatedAutopilot& autopilot, AutopilotSession& session,
+                              double now_s, std::vector<std::uint8_t>& bytes) {
+  bytes.clear();
   autopilot.emit(now_s, bytes);
   session.receive(bytes.data(), bytes.size(), now_s);
   bytes.clear();
   const SetpointKind kind = session.tick(now_s, bytes);
   autopilot.receive(bytes.data(), bytes.size(), now_s);
+  return kind;
+}
+
+namespace {
+
+// One exchange, and whether the session gave up a search in it.
+SetpointKind exchange(SimulatedAutopilot& autopilot, AutopilotSession& session, double now_s,
+                      std::vector<std::uint8_t>& bytes, LoopResult& result) {
+  const SetpointKind kind = exchange_mavlink(autopilot, session, now_s, bytes);
   for (const SessionEvent& e : session.take_events())
     if (e.kind == SessionEvent::Kind::kSearchExhausted) result.search_exhausted = true;
   return kind;
@@ -97,6 +101,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
   nav_params.commands_flown = true;
   Navigator navigator(nav_params);
   cv::Mat bgr, grey, chroma, yuv;
+  std::vector<std::uint8_t> bytes;  // one exchange's MAVLink, reused
   GroundTruth truth;
   LoopResult result;
   const double dt = 1.0 / params.frame_rate_hz;
@@ -118,7 +123,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     const NavFrame& f = navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg,
                                           spec.intrinsics, vehicle.yaw_rate_dps(), colour);
     session.set_command(vision_command(f, t));
-    const SetpointKind sent_kind = exchange(autopilot, session, t, result);
+    const SetpointKind sent_kind = exchange(autopilot, session, t, bytes, result);
 
     ++result.frames;
     result.detections += f.detected ? 1 : 0;
@@ -149,7 +154,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     for (int s = 1; s <= substeps; ++s) {
       const double now = t + dt * s / substeps;
       autopilot.advance_to(now);
-      if (s < substeps) exchange(autopilot, session, now, result);
+      if (s < substeps) exchange(autopilot, session, now, bytes, result);
     }
   }
   return result;

@@ -9,6 +9,15 @@ namespace turbinenav {
 
 using namespace mavlink;
 
+namespace {
+
+// North-east-down and the world's east-north-up, either way: the same swap and sign.
+Eigen::Vector3d swap_ned_enu(double a, double b, double c) {
+  return {b, a, -c};
+}
+
+}  // namespace
+
 SimulatedAutopilot::SimulatedAutopilot(const VehicleParams& params, const Pose& start,
                                        std::uint64_t seed)
     : vehicle_(params, start.position, start.heading_deg, seed), origin_(start.position) {}
@@ -41,8 +50,7 @@ void SimulatedAutopilot::receive(const std::uint8_t* data, std::size_t n, double
       c.down = sp.vz;
       vehicle_.command(time_s, c);
     } else {
-      // North-east-down from the origin to the world's east, north, up.
-      vehicle_.hold_at(time_s, origin_ + Eigen::Vector3d(sp.y, sp.x, -sp.z), c.yaw_rate);
+      vehicle_.hold_at(time_s, origin_ + swap_ned_enu(sp.x, sp.y, sp.z), c.yaw_rate);
       ++position_setpoints_;
     }
     last_ = c;
@@ -87,15 +95,15 @@ void SimulatedAutopilot::emit(double time_s, std::vector<std::uint8_t>& out) {
   a.yawspeed = static_cast<float>(deg2rad(vehicle_.yaw_rate_dps()));
   encoder_.encode(a, out);
   if (time_s >= next_position_s_) {
-    const Eigen::Vector3d p = vehicle_.position() - origin_, v = vehicle_.velocity();
+    const Eigen::Vector3d from = vehicle_.position() - origin_, v = vehicle_.velocity();
+    const Eigen::Vector3d p = swap_ned_enu(from.x(), from.y(), from.z());
+    const Eigen::Vector3d pv = swap_ned_enu(v.x(), v.y(), v.z());
     LocalPositionNed lp;
     lp.time_boot_ms = static_cast<std::uint32_t>(time_s * 1000.0);
-    lp.x = static_cast<float>(p.y());
-    lp.y = static_cast<float>(p.x());
-    lp.z = static_cast<float>(-p.z());
-    lp.vx = static_cast<float>(v.y());
-    lp.vy = static_cast<float>(v.x());
-    lp.vz = static_cast<float>(-v.z());
+    lp.x = static_cast<float>(p.x()), lp.y = static_cast<float>(p.y());
+    lp.z = static_cast<float>(p.z());
+    lp.vx = static_cast<float>(pv.x()), lp.vy = static_cast<float>(pv.y());
+    lp.vz = static_cast<float>(pv.z());
     encoder_.encode(lp, out);
     next_position_s_ = std::max(next_position_s_ + 0.1, time_s + 0.05);
   }

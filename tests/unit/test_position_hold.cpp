@@ -7,7 +7,7 @@
 
 #include "turbinenav/autopilot/approach_path.hpp"
 #include "turbinenav/autopilot/session.hpp"
-#include "turbinenav/sim/simulated_autopilot.hpp"
+#include "turbinenav/sim/closed_loop.hpp"
 
 using namespace turbinenav;
 using namespace turbinenav::mavlink;
@@ -20,6 +20,7 @@ struct Link {
   SimulatedAutopilot autopilot;
   double t = 0.0;
   std::vector<SessionEvent> events;  // all but the attitudes
+  std::vector<std::uint8_t> bytes;
 
   Link(const Pose& start, double gust_sigma, std::uint64_t seed)
       : autopilot(params(gust_sigma), start, seed) {}
@@ -34,12 +35,7 @@ struct Link {
     for (const double end = t + seconds; t < end - 1e-9;) {
       session.set_command(command(t));
       for (int k = 0; k < 5; ++k, t += 0.02) {
-        std::vector<std::uint8_t> bytes;
-        autopilot.emit(t, bytes);
-        session.receive(bytes.data(), bytes.size(), t);
-        bytes.clear();
-        session.tick(t, bytes);
-        autopilot.receive(bytes.data(), bytes.size(), t);
+        exchange_mavlink(autopilot, session, t, bytes);
         autopilot.advance_to(t + 0.02);
         for (const SessionEvent& e : session.take_events())
           if (e.kind != SessionEvent::Kind::kAttitude) events.push_back(e);

@@ -136,9 +136,8 @@ class AutopilotSession {
   double search_turns() const { return search_deg_ / 360.0; }
 
  private:
-  // An empty set-point addressed to the autopilot, stamped `now_s`.
-  mavlink::SetPositionTargetLocalNed setpoint_to_autopilot(double now_s) const;
-  // Encodes one set-point of `kind` from `c` (clamped; a hold ignores it) and counts it.
+  // Encodes one set-point of `kind` from `c` (clamped; a hold ignores it) and counts it. A hold
+  // or a turn near the rotor, and every step back, is a position set-point at hold_ned_.
   SetpointKind send_setpoint(SetpointKind kind, const VisionCommand& c, double now_s,
                              std::vector<std::uint8_t>& out);
   SetpointKind encode_hold(double now_s, std::vector<std::uint8_t>& out);
@@ -149,6 +148,7 @@ class AutopilotSession {
   }
   // Lost near the rotor: whether to back away now, and its next set-point if so.
   bool backing_away(double now_s);
+  void restart_search() { search_deg_ = 0.0, last_turn_s_ = -1.0, search_exhausted_ = false; }
   SetpointKind back_away(double now_s, std::vector<std::uint8_t>& out);
   void check_heartbeat(double now_s);
 
@@ -169,10 +169,10 @@ class AutopilotSession {
   std::uint64_t motion_ = 0, holds_ = 0, turns_ = 0, positions_ = 0, backoffs_ = 0;
   // The autopilot's latest position (north-east-down, m), and when it came; where a hold near
   // the rotor keeps the UAV, once one began.
-  float position_ned_[3] = {0.0f, 0.0f, 0.0f};
+  ApproachPath::Point position_ned_{0.0, 0.0, 0.0};
   double position_s_ = -1.0;
   bool holding_point_ = false;
-  float hold_ned_[3] = {0.0f, 0.0f, 0.0f};
+  ApproachPath::Point hold_ned_{0.0, 0.0, 0.0};
   ApproachPath path_;
   double lost_near_since_s_ = -1.0, backoff_since_s_ = -1.0;
   bool backed_off_ = false;

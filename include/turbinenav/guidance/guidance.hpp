@@ -112,6 +112,16 @@ struct GuidanceInput {
   double time_s = NAN;  // the frame's timestamp; without it no peek (peek_speed)
   // The tower top's width in pixels at the range filtered or held (NaN when neither is known).
   double tower_width_px = NAN;
+
+  // The range known, filtered else held, and its sigma; NaN when neither. Likewise the yaw.
+  bool range_measured() const { return std::isfinite(distance_m); }
+  double range_known_m() const { return range_measured() ? distance_m : held_distance_m; }
+  double range_known_sigma_m() const {
+    return range_measured() ? distance_sigma_m : held_distance_sigma_m;
+  }
+  bool yaw_measured() const { return std::isfinite(yaw_deg); }
+  double yaw_known_deg() const { return yaw_measured() ? yaw_deg : held_yaw_deg; }
+  double yaw_known_sigma_deg() const { return yaw_measured() ? yaw_sigma_deg : held_yaw_sigma_deg; }
 };
 
 class Guidance {

@@ -15,6 +15,7 @@
 #include "turbinenav/guidance/guidance.hpp"
 #include "turbinenav/nav/navigator.hpp"
 #include "turbinenav/scene/scene.hpp"
+#include "turbinenav/sim/simulated_autopilot.hpp"
 #include "turbinenav/sim/vehicle.hpp"
 
 namespace turbinenav {
@@ -89,6 +90,13 @@ struct NearFlight {
   LoopParams params;
 };
 std::vector<NearFlight> near_inspection_flights(int count);
+
+// mavlinksink's I/O thread and turbinesrc's socket, on the simulation's clock: what the
+// autopilot says reaches the session, and the set-point the session schedules reaches the
+// autopilot, at `now_s` (`bytes` is scratch). Returns what the session sent; its events wait
+// in take_events().
+SetpointKind exchange_mavlink(SimulatedAutopilot& autopilot, AutopilotSession& session,
+                              double now_s, std::vector<std::uint8_t>& bytes);
 
 // `scene` gives the turbine, world, camera intrinsics and sensor; its pose is the vehicle's.
 LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
