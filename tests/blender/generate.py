@@ -42,6 +42,18 @@ DESIGNS = {
 }
 
 
+def sized(d, tower_scale, rotor_scale):
+    """A design with its tower and its rotor scaled apart (a training set's variety)."""
+    d = dict(d)
+    for key in ('tower_height', 'tower_base_diameter', 'tower_top_diameter', 'step_height'):
+        d[key] *= tower_scale
+    d['blade_length'] *= rotor_scale
+    d['hub_offset'] *= rotor_scale
+    d['nacelle'] = tuple(v * rotor_scale for v in d['nacelle'])
+    d['spinner'] = (d['spinner'][0],) + tuple(v * rotor_scale for v in d['spinner'][1:])
+    return d
+
+
 def parse_args():
     argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
     p = argparse.ArgumentParser()
@@ -52,6 +64,16 @@ def parse_args():
     p.add_argument('--width', type=int, default=480)
     p.add_argument('--height', type=int, default=270)
     p.add_argument('--samples', type=int, default=16)
+    # A training set for the hub proposal (tests/learn) is drawn wider than the evaluation set:
+    # the hub anywhere in the frame, turbines up to --max-distance, a share of views aimed away
+    # (no turbine near: the network must learn to say so) and the designs' sizes varied. The
+    # defaults draw the evaluation set, view for view.
+    p.add_argument('--max-distance', type=float, default=120.0)
+    p.add_argument('--aim-spread', type=float, default=0.3)
+    p.add_argument('--away-share', type=float, default=0.0)
+    p.add_argument('--size-spread', type=float, default=0.0)
+    # A flown approach instead of single views: 100 frames at 10 Hz of sequence K.
+    p.add_argument('--sequence', type=int, default=-1)
     return p.parse_args(argv)
 
 
@@ -163,8 +185,8 @@ class Turbine:
     """One turbine of a design, its base at `base`, its rotor facing `heading_deg` (the compass
     direction the rotor axis points upwind), the blades at `phase_deg`."""
 
-    def __init__(self, design, base, heading_deg, phase_deg, paint, tag):
-        d = DESIGNS[design]
+    def __init__(self, design, base, heading_deg, phase_deg, paint, tag, sheet=None):
+        d = sheet or DESIGNS[design]
         self.d, self.base = d, Vector(base)
         h = math.radians(heading_deg)
         self.axis = Vector((math.sin(h), math.cos(h), 0.0))
@@ -352,6 +374,7 @@ class PinholeCamera:
 
     def __init__(self, position, heading_deg, pitch_deg, roll_deg, width, height, hfov_deg):
         self.position = Vector(position)
+        self.hfov_deg, self.pitch_deg, self.roll_deg = hfov_deg, pitch_deg, roll_deg
         h, p, r = (math.radians(v) for v in (heading_deg, pitch_deg, roll_deg))
         f = Vector((math.sin(h) * math.cos(p), math.cos(h) * math.cos(p), math.sin(p)))
         right = Vector((math.cos(h), -math.sin(h), 0.0))
@@ -377,11 +400,14 @@ class PinholeCamera:
         data.clip_start, data.clip_end = 0.5, 50000.0
         cam = bpy.data.objects.new('camera', data)
         bpy.context.scene.collection.objects.link(cam)
-        from mathutils import Matrix
-        rot = Matrix((self.right, self.up, -self.forward)).transposed()
-        cam.matrix_world = Matrix.Translation(self.position) @ rot.to_4x4()
+        cam.matrix_world = self.matrix_world()
         bpy.context.scene.camera = cam
         return cam
+
+    def matrix_world(self):
+        from mathutils import Matrix
+        rot = Matrix((self.right, self.up, -self.forward)).transposed()
+        return Matrix.Translation(self.position) @ rot.to_4x4()
 
 
 def inside(cam, p):
@@ -521,8 +547,7 @@ def mask_check(view, cam, turbine, scene, path):
 
 
 # ---------------------------------------------------------------- one view
-def render_view(index, args, writer):
-    rng = random.Random(args.seed * 1000003 + index)
+def new_scene(rng, args):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
     scene.render.engine = 'CYCLES'
@@ -534,13 +559,20 @@ def render_view(index, args, writer):
     scene.render.resolution_percentage = 100
     scene.view_settings.view_transform = 'Filmic'
     scene.view_settings.exposure = rng.uniform(-0.7, 0.5)
+    return scene
+
+
+def build_world(rng, args, view):
+    """The turbine seen, its design's data sheet in `view`, the sky, the ground and the others."""
     design = rng.choice(sorted(DESIGNS))
     d = DESIGNS[design]
-    view = {'file': 'view_%04d.jpg' % index, 'design': design, 'width': args.width,
-            'height': args.height}
+    if args.size_spread > 0:
+        d = sized(d, rng.uniform(1 - args.size_spread, 1 + args.size_spread),
+                  rng.uniform(1 - args.size_spread, 1 + args.size_spread))
+    view['design'] = design
     paint = rng.choice([(0.82, 0.83, 0.84), (0.72, 0.73, 0.74), (0.88, 0.88, 0.86)])
     turbine = Turbine(design, (0.0, 0.0, 0.0), rng.uniform(0.0, 360.0), rng.uniform(0.0, 360.0),
-                      paint, '')
+                      paint, '', d)
     world_sky(rng, view)
     ground(rng, view)
     others = rng.randint(0, 3)
@@ -551,37 +583,124 @@ def render_view(index, args, writer):
         Turbine(rng.choice(sorted(DESIGNS)), (dist * math.sin(a), dist * math.cos(a), 0.0),
                 math.degrees(math.atan2(turbine.axis.x, turbine.axis.y)) + rng.uniform(-10, 10),
                 rng.uniform(0, 360), paint, 'o%d' % k)
-    # The camera: 15-120 m from the tower axis, up to 70 deg off the rotor axis, near the hub's
-    # height, aimed near the hub.
-    distance = rng.uniform(15.0, 120.0)
-    yaw = rng.uniform(-70.0, 70.0)
-    hfov = rng.uniform(55.0, 75.0)
-    bearing = math.atan2(turbine.axis.x, turbine.axis.y) + math.radians(yaw)
-    eye = turbine.base + Vector((distance * math.sin(bearing), distance * math.cos(bearing), 0.0))
-    eye.z = turbine.centre.z + rng.uniform(-8.0, 6.0)
-    to_hub = turbine.centre - eye
-    heading = math.degrees(math.atan2(to_hub.x, to_hub.y)) + rng.uniform(-0.3, 0.3) * hfov / 2
-    pitch = math.degrees(math.atan2(to_hub.z, Vector((to_hub.x, to_hub.y)).length)) + \
-        rng.uniform(-0.3, 0.3) * hfov / 2 * args.height / args.width
-    roll = rng.uniform(-4.0, 4.0)
-    cam = PinholeCamera(eye, heading, pitch, roll, args.width, args.height, hfov)
-    cam.blender_camera(hfov)
-    view.update({'hfov_deg': round(hfov, 3), 'camera_pitch_deg': round(pitch, 3),
-                 'camera_roll_deg': round(roll, 3)})
-    haze(rng, view, scene)
-    truth(view, cam, turbine)
     for key in ('tower_height', 'tower_base_diameter', 'tower_top_diameter', 'hub_offset',
                 'blade_length'):
         view[key] = d[key]
     view['spinner_diameter'] = 2.0 * d['spinner'][1]
+    return turbine
+
+
+def eye_at(turbine, distance, yaw_deg, height):
+    """A point `distance` from the tower axis, `yaw_deg` off the rotor axis (DESIGN's sign),
+    `height` above the rotor centre."""
+    bearing = math.atan2(turbine.axis.x, turbine.axis.y) + math.radians(yaw_deg)
+    eye = turbine.base + Vector((distance * math.sin(bearing), distance * math.cos(bearing), 0.0))
+    eye.z = turbine.centre.z + height
+    return eye
+
+
+def aim(eye, turbine):
+    """Heading and pitch from `eye` to the rotor centre."""
+    to_hub = turbine.centre - eye
+    return (math.degrees(math.atan2(to_hub.x, to_hub.y)),
+            math.degrees(math.atan2(to_hub.z, Vector((to_hub.x, to_hub.y)).length)))
+
+
+def finish(view, scene, cam, turbine, args, mask_path, writer):
+    view.update({'hfov_deg': round(cam.hfov_deg, 3), 'camera_pitch_deg': round(cam.pitch_deg, 3),
+                 'camera_roll_deg': round(cam.roll_deg, 3)})
+    truth(view, cam, turbine)
     view['mask_width_err_px'] = view['mask_axis_err_px'] = ''
-    if index % 8 == 0:
-        mask_check(view, cam, turbine, scene, os.path.join(args.out, 'mask_%04d.png' % index))
+    if mask_path:
+        mask_check(view, cam, turbine, scene, mask_path)
     scene.render.image_settings.file_format = 'JPEG'
     scene.render.image_settings.quality = 95
     scene.render.filepath = os.path.join(args.out, 'images', view['file'])
     bpy.ops.render.render(write_still=True)
     writer(view)
+
+
+def render_view(index, args, writer):
+    rng = random.Random(args.seed * 1000003 + index)
+    scene = new_scene(rng, args)
+    view = {'file': 'view_%04d.jpg' % index, 'width': args.width, 'height': args.height}
+    turbine = build_world(rng, args, view)
+    # The camera: 15-120 m from the tower axis, up to 70 deg off the rotor axis, near the hub's
+    # height, aimed near the hub.
+    distance = rng.uniform(15.0, args.max_distance)
+    yaw = rng.uniform(-70.0, 70.0)
+    hfov = rng.uniform(55.0, 75.0)
+    eye = eye_at(turbine, distance, yaw, 0.0)
+    eye.z = turbine.centre.z + rng.uniform(-8.0, 6.0)
+    heading, pitch = aim(eye, turbine)
+    spread = args.aim_spread
+    heading += rng.uniform(-spread, spread) * hfov / 2
+    pitch += rng.uniform(-spread, spread) * hfov / 2 * args.height / args.width
+    if args.away_share > 0 and rng.random() < args.away_share:
+        heading += rng.uniform(0.8, 1.2) * hfov + rng.choice([0.0, 180.0 - hfov])
+    roll = rng.uniform(-4.0, 4.0)
+    cam = PinholeCamera(eye, heading, pitch, roll, args.width, args.height, hfov)
+    cam.blender_camera(hfov)
+    haze(rng, view, scene)
+    mask = os.path.join(args.out, 'mask_%04d.png' % index) if index % 8 == 0 else None
+    finish(view, scene, cam, turbine, args, mask, writer)
+
+
+# ---------------------------------------------------------------- flown approaches
+SEQUENCE_FRAMES, SEQUENCE_RATE = 100, 10.0
+
+
+def approach_pose(path, frame):
+    """Where a UAV closing in on the rotor is at `frame`: range and yaw ease from the start to
+    the goal, the gimbal keeps the hub near the centre with a slow wander, and the frame rolls
+    a little as the vehicle tilts."""
+    t = frame / (SEQUENCE_FRAMES - 1)
+    ease = t * t * (3 - 2 * t)
+    distance = path['d0'] + (path['d1'] - path['d0']) * (0.25 * t + 0.75 * ease)
+    yaw = path['y0'] + (path['y1'] - path['y0']) * ease
+    height = path['h0'] * (1 - ease)
+    wander = [a * math.sin(2 * math.pi * (f * frame / SEQUENCE_FRAMES) + ph)
+              for a, f, ph in path['wander']]
+    return distance, yaw, height, wander
+
+
+def render_sequence_frame(k, frame, args, writer):
+    """Frame `frame` of approach `k`: the world drawn from the sequence's own seed, the same on
+    every frame; the camera blurred along its motion over half the frame interval."""
+    rng = random.Random(args.seed * 1000003 + 700000 + k)
+    scene = new_scene(rng, args)
+    view = {'file': 'seq%d_%03d.jpg' % (k, frame), 'width': args.width, 'height': args.height,
+            'sequence': k, 'frame': frame, 'time_s': round(frame / SEQUENCE_RATE, 3)}
+    turbine = build_world(rng, args, view)
+    haze(rng, view, scene)
+    side = rng.choice([-1.0, 1.0])
+    path = {'d0': rng.uniform(90.0, 120.0), 'd1': rng.uniform(22.0, 35.0),
+            'y0': side * rng.uniform(20.0, 50.0), 'y1': rng.uniform(-4.0, 4.0),
+            'h0': rng.uniform(-6.0, 6.0), 'hfov': rng.uniform(58.0, 72.0),
+            'wander': [(rng.uniform(0.5, 2.0), rng.uniform(0.5, 1.5), rng.uniform(0, 6.3))
+                       for _ in range(3)]}
+    hfov = path['hfov']
+    poses = []
+    for f in (frame - 1, frame, frame + 1):
+        distance, yaw, height, wander = approach_pose(path, f)
+        eye = eye_at(turbine, distance, yaw, height)
+        heading, pitch = aim(eye, turbine)
+        poses.append(PinholeCamera(eye, heading + wander[0], pitch + 0.6 * wander[1],
+                                   wander[2], args.width, args.height, hfov))
+    cam = poses[1]
+    obj = cam.blender_camera(hfov)
+    # The shutter is open for half the frame interval about the frame's instant, whose pose is
+    # the truth: the camera moves through its neighbours' poses on keyframes 1 and 3.
+    scene.render.use_motion_blur = True
+    scene.render.motion_blur_shutter = 0.5
+    for number, pose in enumerate(poses, start=1):
+        obj.matrix_world = pose.matrix_world()
+        obj.keyframe_insert('location', frame=number)
+        obj.keyframe_insert('rotation_euler', frame=number)
+    scene.frame_set(2)
+    view['distance_m_per_s'] = round((approach_pose(path, frame - 1)[0] -
+                                      approach_pose(path, frame)[0]) * SEQUENCE_RATE, 2)
+    finish(view, scene, cam, turbine, args, None, writer)
 
 
 COLUMNS = ['file', 'design', 'width', 'height', 'hfov_deg', 'hub_x', 'hub_y', 'hub_in_view',
@@ -596,13 +715,24 @@ COLUMNS = ['file', 'design', 'width', 'height', 'hfov_deg', 'hub_x', 'hub_y', 'h
 def main():
     args = parse_args()
     os.makedirs(os.path.join(args.out, 'images'), exist_ok=True)
-    path = os.path.join(args.out, 'views-%04d.csv' % args.first)
+    if args.sequence >= 0:
+        path = os.path.join(args.out, 'sequence-%d.csv' % args.sequence)
+        columns = ['sequence', 'frame', 'time_s', 'distance_m_per_s'] + COLUMNS
+        frames = range(SEQUENCE_FRAMES)
+    else:
+        path = os.path.join(args.out, 'views-%04d.csv' % args.first)
+        columns = COLUMNS
+        frames = range(args.first, args.first + args.views)
     with open(path, 'w', newline='') as f:
-        out = csv.DictWriter(f, fieldnames=COLUMNS)
+        out = csv.DictWriter(f, fieldnames=columns)
         out.writeheader()
-        for i in range(args.first, args.first + args.views):
-            render_view(i, args, lambda row: (out.writerow(row), f.flush()))
-            print('view %d done' % i, flush=True)
+        for i in frames:
+            row = lambda r: (out.writerow(r), f.flush())
+            if args.sequence >= 0:
+                render_sequence_frame(args.sequence, i, args, row)
+            else:
+                render_view(i, args, row)
+            print('frame %d done' % i, flush=True)
 
 
 main()
