@@ -3,6 +3,10 @@
 //
 //   turbinenav-render --scenario approach --frames 48 --out out/render
 //   turbinenav-render --scenario random --frames 20 --seed 4 --width 960 --height 540
+//
+// Scenarios: approach (the demo's), random (the accuracy test's views), wide (the hub anywhere
+// in or near the frame, 15-250 m: the hub proposal's training views), empty (sky and ground),
+// structures (buildings, masts and pylons, no turbine).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,11 +25,11 @@ using namespace turbinenav;
 namespace {
 
 int usage(const char* argv0) {
-  std::fprintf(
-      stderr,
-      "usage: %s [--scenario approach|random|empty] [--frames N] [--width W] [--height H]\n"
-      "          [--hfov DEG] [--seed S] [--out DIR]\n",
-      argv0);
+  std::fprintf(stderr,
+               "usage: %s [--scenario approach|random|wide|empty|structures] [--frames N] [--width "
+               "W] [--height H]\n"
+               "          [--hfov DEG] [--seed S] [--max-distance M (wide)] [--out DIR]\n",
+               argv0);
   return 2;
 }
 
@@ -34,7 +38,7 @@ int usage(const char* argv0) {
 int main(int argc, char** argv) {
   std::string scenario = "approach", out = "out/render";
   int frames = 24, width = 480, height = 270;
-  double hfov = 60.0;
+  double hfov = 60.0, max_distance = 250.0;
   unsigned long long seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -50,6 +54,8 @@ int main(int argc, char** argv) {
       height = std::atoi(v);
     else if (a == "--hfov")
       hfov = std::atof(v);
+    else if (a == "--max-distance")
+      max_distance = std::atof(v);
     else if (a == "--seed")
       seed = std::strtoull(v, nullptr, 10);
     else if (a == "--out")
@@ -67,6 +73,20 @@ int main(int argc, char** argv) {
   } else if (scenario == "random") {
     for (int i = 0; i < frames; ++i)
       specs.push_back(random_view(rng, k));
+  } else if (scenario == "wide") {
+    ViewRanges wide;
+    wide.max_distance = max_distance;
+    wide.max_yaw_deg = 70.0;
+    wide.hub_x_min = -0.05;
+    wide.hub_x_max = 1.05;
+    wide.hub_y_min = 0.0;
+    wide.hub_y_max = 1.0;
+    wide.max_pitch_deg = wide.max_roll_deg = 5.0;
+    for (int i = 0; i < frames; ++i)
+      specs.push_back(random_view(rng, k, wide));
+  } else if (scenario == "structures") {
+    for (int i = 0; i < frames; ++i)
+      specs.push_back(random_structures_view(rng, k));
   } else if (scenario == "empty") {
     for (int i = 0; i < frames; ++i)
       specs.push_back(random_empty_view(rng, k, i % 2 == 1));
