@@ -20,6 +20,7 @@ core_sources = files(
   'vision/geometry.cpp',
   'vision/hub.cpp',
   'vision/hub_body.cpp',
+  'vision/hub_proposal.cpp',
   'vision/lines.cpp',
   'vision/search_window.cpp',
   'vision/spinner.cpp',
@@ -66,6 +67,13 @@ core_sources = files(
 
 core_deps = [opencv_dep, eigen_dep, glib_dep]
 
+# The hub proposal's network is compiled into the library: nothing is read from disk at run time.
+hub_proposal_onnx = custom_target('hub_proposal_onnx',
+  input : ['vision/models/embed.py', 'vision/models/hub_proposal.onnx'],
+  output : 'hub_proposal_onnx.cpp',
+  command : [find_program('python3'), '@INPUT0@', '@INPUT1@', '@OUTPUT@', 'hub_proposal_onnx'])
+core_sources += hub_proposal_onnx
+
 # The renderer's per-pixel sky and ground shading is built without AddressSanitizer (UBSan stays):
 # its only memory accesses are masked texture lookups and the rows of the image it sized itself,
 # and the instrumented Eigen temporaries of every pixel were 64 % of a sanitized test's time
@@ -79,7 +87,7 @@ background_lib = static_library('turbinenav-background', 'scene/background.cpp',
 turbinenav_core = static_library('turbinenav-core', core_sources,
   cpp_pch : 'pch/core.hpp',
   link_whole : background_lib,
-  include_directories : public_inc,
+  include_directories : [public_inc, include_directories('.')],
   dependencies : core_deps,
   pic : true)
 

@@ -21,6 +21,7 @@ unit_tests = {
   'tower' : ['unit/test_tower.cpp', ['Tower']],
   'blades' : ['unit/test_blades.cpp', ['Blades']],
   'hub' : ['unit/test_hub.cpp', ['Hub', 'HubBody', 'Spinner']],
+  'hub-proposal' : ['unit/test_hub_proposal.cpp', ['HubProposal']],
   'search' : ['unit/test_search.cpp', ['Search']],
   'hard-cases' : ['unit/test_hard_cases.cpp', ['HardCases']],
   'estimation' : ['unit/test_estimation.cpp', ['Estimation', 'PaintContrast']],
@@ -42,8 +43,10 @@ unit_sources = []
 foreach name, file_and_suites : unit_tests
   unit_sources += file_and_suites[0]
 endforeach
+# The committed evaluation sets (tests/data), which a few unit tests read a frame of.
 unit_program = executable('test-unit', unit_sources, dependencies : [support_dep],
-  cpp_pch : 'pch/unit.hpp')
+  cpp_pch : 'pch/unit.hpp',
+  cpp_args : ['-DTURBINENAV_TEST_DATA="' + (meson.project_source_root() / 'tests' / 'data') + '"'])
 all_unit_suites = []
 foreach name, file_and_suites : unit_tests
   suites = []
@@ -67,21 +70,21 @@ test('bad-input', executable('test-bad-input', 'accuracy/test_bad_input.cpp',
   suite : 'accuracy', timeout : 900, verbose : true)
 
 # The real photographs of ../shared/realdev (beside the source tree, never copied into it), through
-# the accuracy program: 12 % of them today have the hub within 10 px, the floor this guards; the
+# the accuracy program: 30 % of them today have the hub within 10 px, the floor this guards; the
 # aim is 80 % (README: Accuracy).
 realdev = meson.project_source_root() / '..' / 'shared' / 'realdev'
 if import('fs').exists(realdev / 'labels.csv')
-  test('accuracy-real', accuracy_tool, args : ['--set', realdev, '--floor', '0.12'],
+  test('accuracy-real', accuracy_tool, args : ['--set', realdev, '--floor', '0.29'],
     suite : 'accuracy', timeout : 300, verbose : true)
 endif
 
 # The views Blender rendered (tests/data/blender, made by scripts/render-blender-set.sh): their
 # projected truth against the masks rendered with them, and the accuracy program on them, which
-# fails below today's share of hubs within 10 px (33 %); the aims are in the README.
+# fails below today's share of hubs within 10 px (80 %); the aims are in the README.
 blender_set = meson.project_source_root() / 'tests' / 'data' / 'blender'
 test('blender-truth', accuracy_tool, args : ['--set', blender_set, '--check-truth'],
   suite : 'accuracy', timeout : 60)
-test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.31'],
+test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.79'],
   suite : 'accuracy', timeout : 600, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take

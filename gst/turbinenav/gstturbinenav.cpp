@@ -283,7 +283,8 @@ static void fill_meta(GstTurbineNavMeta* m, const NavFrame& f, guint64 frame, in
              (f.tracking() ? GST_TURBINE_NAV_FLAG_TRACKING : 0) |
              (f.fresh ? GST_TURBINE_NAV_FLAG_FRESH : 0) |
              (f.track == TrackState::kCoasting ? GST_TURBINE_NAV_FLAG_COASTING : 0) |
-             (f.near_rotor ? GST_TURBINE_NAV_FLAG_NEAR_ROTOR : 0);
+             (f.near_rotor ? GST_TURBINE_NAV_FLAG_NEAR_ROTOR : 0) |
+             (f.hub_proposed ? GST_TURBINE_NAV_FLAG_HUB_PROPOSED : 0);
   m->width = width;
   m->height = height;
   m->hub_x = f.hub.x();

@@ -188,6 +188,10 @@ const FieldSpec<ElementSettings, bool> kBools[] = {
      FIELD(bool, nav.detector.refine_with_axes)},
     {"refine-spinner", "Move the hub to the centre of the spinner's outline when one is found",
      false, true, FIELD(bool, nav.detector.refine_with_spinner)},
+    {"hub-proposal",
+     "Ask the embedded hub proposal network where no tower yields a rotor, and weigh a rotor "
+     "found from a tower by it (about 3 ms a frame from scratch)",
+     false, true, FIELD(bool, nav.detector.use_hub_proposal)},
     {"gimbal", "The camera is on a levelling gimbal: ignore the vehicle's roll and pitch", false,
      true, FIELD(bool, gimbal)},
     {"overlay", "Draw tower, blades, hub, target box, task and command over the video", false, true,

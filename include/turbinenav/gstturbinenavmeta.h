@@ -25,12 +25,14 @@ typedef enum {
 
 typedef enum {
   GST_TURBINE_NAV_FLAG_NONE = 0,
-  GST_TURBINE_NAV_FLAG_DETECTED = 1 << 0,   /* recognition found the hub in this frame */
-  GST_TURBINE_NAV_FLAG_TRACKING = 1 << 1,   /* a hub track exists (measured or predicted) */
-  GST_TURBINE_NAV_FLAG_FRESH = 1 << 2,      /* this frame's detection updated the track */
-  GST_TURBINE_NAV_FLAG_COASTING = 1 << 3,   /* the track is predicted only */
-  GST_TURBINE_NAV_FLAG_NEAR_ROTOR = 1 << 4, /* near the rotor by the last range known: every
-                                               hold must be a position hold */
+  GST_TURBINE_NAV_FLAG_DETECTED = 1 << 0,     /* recognition found the hub in this frame */
+  GST_TURBINE_NAV_FLAG_TRACKING = 1 << 1,     /* a hub track exists (measured or predicted) */
+  GST_TURBINE_NAV_FLAG_FRESH = 1 << 2,        /* this frame's detection updated the track */
+  GST_TURBINE_NAV_FLAG_COASTING = 1 << 3,     /* the track is predicted only */
+  GST_TURBINE_NAV_FLAG_NEAR_ROTOR = 1 << 4,   /* near the rotor by the last range known: every
+                                                 hold must be a position hold */
+  GST_TURBINE_NAV_FLAG_HUB_PROPOSED = 1 << 5, /* this frame's hub is the hub proposal's alone:
+                                                 no rotor was fitted about it */
 } GstTurbineNavFlags;
 
 typedef struct _GstTurbineNavMeta GstTurbineNavMeta;

@@ -339,6 +339,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   // This frame's find, confirmed by a track or not (a new one is only tentative: f.track).
   f.detected = d.found;
   f.fresh = fresh;
+  f.hub_proposed = d.found && d.hub_from_proposal;
+  if (!d.proposals.empty()) f.proposal_score = d.proposals.front().score;
   f.track = tracker_.state();
   auto to_frame = [this](double x, double y) {
     const cv::Point2d p = scale_.to_frame(x, y);

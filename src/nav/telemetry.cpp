@@ -86,6 +86,10 @@ void append_telemetry_json(std::string& out, const NavFrame& f, std::uint64_t fr
   w.boolean(f.fresh);
   w.key("near_rotor");
   w.boolean(f.near_rotor);
+  w.key("hub_proposed");
+  w.boolean(f.hub_proposed);
+  w.key("proposal_score");
+  w.number(f.proposal_score);
   w.key("hub");
   w.point(f.hub.x(), f.hub.y());
   w.key("hub_measured");

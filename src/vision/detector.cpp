@@ -54,6 +54,8 @@ const char* to_string(DetectFailure failure) {
       return "too-weak-to-start";
     case DetectFailure::kNoHub:
       return "no-hub";
+    case DetectFailure::kOutweighed:
+      return "outweighed";
   }
   return "?";
 }
@@ -76,6 +78,9 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.intersections = {};
   r.axes.clear();
   r.spinner = {};
+  r.proposals.clear();
+  r.proposal_index = -1;
+  r.hub_from_proposal = r.hub_moved_to_proposal = false;
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
   r.times = {};
@@ -91,6 +96,8 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
     return r;
   }
 
+  proposed_ = false;
+  if (params_.use_hub_proposal) propose(grey);
   auto clock = std::chrono::steady_clock::now();
   if (r.coarse) {
     find_lines_coarse(grey);
@@ -120,6 +127,13 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
     r.found = try_tracked_rotor(size, roll_deg, hint);
     if (!r.found) r.failure = tower_failure;
   }
+  const bool outweighed = r.found && !hint.track && proposals_outweigh_found();
+  if (params_.use_hub_proposal && (!r.found || outweighed)) {
+    const DetectFailure tower_failure = outweighed ? DetectFailure::kOutweighed : r.failure;
+    r.found = try_proposals(grey, roll_deg, hint);
+    if (!r.found) r.failure = tower_failure;
+  }
+  if (r.found) take_proposed_hub_where_they_disagree();
   if (r.found) r.failure = DetectFailure::kNone;
   chroma_ = nullptr;  // the caller's, valid for this call only
   return r;
@@ -267,22 +281,123 @@ float Detector::chord_of_groups(float min_px) const {
 }
 
 bool Detector::try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint) {
+  if (!(hint.tower_width_px > 1.f)) return false;
+  return try_rotor_at(hint.hub, hint.tower_width_px, size, roll_deg, hint);
+}
+
+void Detector::propose(const cv::Mat& grey) {
   Detection& r = result_;
-  if (!std::isfinite(hint.hub.x) || !std::isfinite(hint.hub.y) || !(hint.tower_width_px > 1.f) ||
+  if (!proposer_) proposer_ = std::make_unique<HubProposer>();
+  auto clock = std::chrono::steady_clock::now();
+  r.proposals = proposer_->propose(grey, params_.proposal);
+  r.times.proposal_ms += lap_ms(clock);
+  proposed_ = true;
+}
+
+bool Detector::proposals_outweigh_found() const {
+  const Detection& r = result_;
+  if (!proposed_ || !r.found) return false;
+  if (proposer_->score_at(r.hub) < params_.proposal_doubt_score) return true;
+  if (r.proposals.empty()) return false;
+  const float best = r.proposals.front().score;
+  return best >= params_.proposal_start_score &&
+         best > params_.proposal_over_tower_ratio * proposer_->score_at(r.hub);
+}
+
+bool Detector::try_proposals(const cv::Mat& grey, double roll_deg, const SearchHint& hint) {
+  Detection& r = result_;
+  if (!proposed_) propose(grey);
+  // The network's width is a coarse guess: no narrower than the fallback's floor of a pixel pair.
+  for (std::size_t i = 0; i < r.proposals.size(); ++i) {
+    const HubProposal& p = r.proposals[i];
+    proposal_score_ = p.score;
+    const bool found =
+        try_rotor_at(p.hub, std::max(2.f, p.tower_width_px), grey.size(), roll_deg, hint);
+    proposal_score_ = -1.f;
+    if (found) {
+      r.proposal_index = static_cast<int>(i);
+      return true;
+    }
+  }
+  if (r.proposals.empty() ||
+      !(std::min(r.proposals.front().score, r.proposals.front().closer_score) >=
+        params_.proposal_alone_score))
+    return false;
+  const HubProposal& best = r.proposals.front();
+  r.tower_index = -1;
+  r.blades.clear();
+  r.rejected_blades.clear();
+  r.axes.clear();
+  r.spinner = {};
+  r.hub = r.hub_guess = best.hub;
+  r.scale_px = std::max(2.f, best.tower_width_px);
+  r.proposal_index = 0;
+  r.hub_from_proposal = true;
+  // A guyed mast's top, its wires radiating like blades, can look to the network like a rotor
+  // far off. Of three blades 120 degrees apart one always points within 60 degrees of up, where
+  // a mast's wires all slope down to the ground: alone, the network's belief starts a track
+  // where lines radiate from the hub within max_upper_blade_deg of up, or a round spinner
+  // shows at it.
+  if (spinner_finder_.find(edge_detector_.smoothed(), r.window, r.hub, r.scale_px, params_.spinner,
+                           r.spinner))
+    r.hub = r.spinner.centre;
+  r.may_start_track =
+      hint.track || std::isfinite(r.spinner.radius_px) || upper_blade_lines(roll_deg);
+  if (!r.may_start_track && !(std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y))) {
+    r.failure = DetectFailure::kTooWeakToStart;
+    return false;
+  }
+  return true;
+}
+
+void Detector::take_proposed_hub_where_they_disagree() {
+  Detection& r = result_;
+  if (r.hub_from_proposal || r.proposals.empty()) return;
+  const HubProposal& best = r.proposals.front();
+  if (!(std::min(best.score, best.closer_score) >= params_.proposal_start_score)) return;
+  const float apart = std::hypot(r.hub.x - best.hub.x, r.hub.y - best.hub.y);
+  // Farther apart than the network's own error, but on the same rotor.
+  if (apart > params_.proposal_agree_frac * r.window_of.height &&
+      apart <= params_.proposal_same_rotor_widths * r.scale_px) {
+    r.hub = best.hub;
+    r.hub_moved_to_proposal = true;
+  }
+}
+
+bool Detector::upper_blade_lines(double roll_deg) {
+  Detection& r = result_;
+  const BladeParams& bp = params_.blades;
+  const float radius =
+      std::clamp(static_cast<float>(bp.retry_radius_factor * bp.search_radius_widths) * r.scale_px,
+                 static_cast<float>(bp.min_search_radius_frac * r.window_of.height),
+                 static_cast<float>(bp.max_search_radius_frac * r.window_of.height));
+  excluded_.assign(r.lines.size(), 0);
+  select_blade_segments(r.lines, excluded_, r.hub, radius, selected_, directions_);
+  group_blades(r.lines, selected_, directions_, bp.group_tolerance_deg, groups_);
+  const double up = wrap_deg(-roll_deg);
+  for (const Blade& g : groups_)
+    if (angle_between_deg(g.angle_deg, up) <= params_.max_upper_blade_deg) return true;
+  return false;
+}
+
+bool Detector::try_rotor_at(cv::Point2f hub, float tower_width_px, cv::Size size, double roll_deg,
+                            const SearchHint& hint) {
+  Detection& r = result_;
+  if (!std::isfinite(hub.x) || !std::isfinite(hub.y) || !(tower_width_px > 1.f) ||
       !cv::Rect2f(0.f, 0.f, static_cast<float>(size.width), static_cast<float>(size.height))
-           .contains(hint.hub))
+           .contains(hub))
     return false;
   // A failed search leaves the last tower tried in the result, as without this search.
   const int tower_index = r.tower_index;
   const float scale_px = r.scale_px, search_radius = r.search_radius;
   const cv::Point2f hub_guess = r.hub_guess;
   r.tower_index = -1;
-  r.scale_px = hint.tower_width_px;
-  r.hub_guess = hint.hub;
-  // The crossings are gated about the predicted hub, where they would be about the tower's axis.
+  r.scale_px = tower_width_px;
+  r.hub_guess = hub;
+  // The crossings are gated about the expected hub, where they would be about the tower's axis.
   Tower gate;
-  gate.left = gate.right = Segment{hint.hub, hint.hub + cv::Point2f(0.f, 1.f)};
-  gate.top = hint.hub;
+  gate.left = gate.right = Segment{hub, hub + cv::Point2f(0.f, 1.f)};
+  gate.top = hub;
   // Edges taken for a tower may be the blades': none is kept out of this search.
   excluded_.assign(r.lines.size(), 0);
   if (find_rotor(gate, size, roll_deg, hint)) return true;
@@ -389,8 +504,13 @@ bool Detector::find_rotor(const Tower& tower, cv::Size size, double roll_deg,
   r.times.hub_ms += lap_ms(clock);
   // A track held is not judged again. About a tentative track's hub a weak find is kept but
   // marked, so that it may confirm that track without starting another.
-  r.may_start_track = hint.track || !params_.weak_rotor_needs_track ||
-                      std::isfinite(r.spinner.radius_px) || !too_weak_to_start(tower, roll_deg);
+  // About a proposal no tower gates the rotor: the network's belief stands in for the tower.
+  const bool about_proposal = proposal_score_ >= 0.f;
+  r.may_start_track =
+      hint.track ||
+      (about_proposal ? proposal_score_ >= params_.proposal_start_score
+                      : !params_.weak_rotor_needs_track || std::isfinite(r.spinner.radius_px) ||
+                            !too_weak_to_start(tower, roll_deg));
   if (!r.may_start_track && !(std::isfinite(hint.hub.x) && std::isfinite(hint.hub.y))) {
     r.failure = DetectFailure::kTooWeakToStart;
     r.axes.clear();

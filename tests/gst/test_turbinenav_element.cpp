@@ -201,7 +201,8 @@ TEST(TurbineNavElement, DesiredDistanceChangedWhilePlayingTakesEffect) {
 
 TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
   // A camera rolled 15 degrees: the tower leans beyond the search tolerance unless the
-  // element knows the roll.
+  // element knows the roll. The tower, not only the hub: the hub proposal sees a rolled rotor
+  // too.
   SceneSpec spec = easy_view(45.0, 10.0, 20.0);
   spec.pose.roll_deg = 15.0;
   const Rendered r = render(spec);
@@ -215,7 +216,9 @@ TEST(TurbineNavElement, AttitudeEventTurnsTheTowerSearch) {
       }
       GstBuffer* out = harness.run(r.bgr, GST_VIDEO_FORMAT_GRAY8, i * kFrame);
       const GstTurbineNavMeta* m = gst_buffer_get_turbine_nav_meta(out);
-      if ((m->flags & GST_TURBINE_NAV_FLAG_DETECTED) && hub_error(m, r.truth) < 3.0) ++found;
+      if ((m->flags & GST_TURBINE_NAV_FLAG_DETECTED) && hub_error(m, r.truth) < 3.0 &&
+          std::isfinite(m->tower_top_x))
+        ++found;
       gst_buffer_unref(out);
     }
     return found;

@@ -30,6 +30,12 @@ SceneSpec structures_view(std::uint64_t seed, int index, const Intrinsics& k);
 // The `index`-th view (from 0) random_view draws from `seed`, as the accuracy tests do.
 SceneSpec accuracy_view(std::uint64_t seed, int index, const Intrinsics& k);
 
+// `p` without the hub proposal: the geometry's own rules, alone, as a test of one of them needs.
+inline DetectorParams geometry_only(DetectorParams p = {}) {
+  p.use_hub_proposal = false;
+  return p;
+}
+
 // Pixel distance between the detection's hub and the truth (infinity if none).
 double hub_error(const Detection& d, const GroundTruth& truth);
 

@@ -252,7 +252,7 @@ TEST(HardCases, ABladeInFrontOfTheTowerLeavesAPieceShortButLongEnoughToStartOn) 
   // the frames (their noise decides), enough to start the track. Its three blades judged as
   // seen from the side (BladeParams::max_view_yaw_deg) found it on two thirds, but such a
   // triple on one tower edge starts no track (structures: 15 -> 6 scenes with a hub): on 4.
-  DetectorParams long_edges_only;
+  DetectorParams long_edges_only = test::geometry_only();
   long_edges_only.tower.hidden_min_span_frac = long_edges_only.tower.min_span_frac;
   int found = 0, found_off = 0, on_limb = 0, found_on_long_edges = 0;
   double worst_px = 0.0;
@@ -431,7 +431,7 @@ TEST(HardCases, AnUpperBladeSeenOnlyFarOutIsFoundByTheWiderSearch) {
   const auto r = render(s);
   const SearchHint hint = track_hint(r, {}, false, {-1.f, -2.f}, 1.0);
   ASSERT_LT(hint.tower_width_px, 16.f);
-  DetectorParams narrow;
+  DetectorParams narrow = test::geometry_only();
   narrow.blades.retry_radius_factor = 1.0;
   Detector without(narrow);
   const Detection& lost = without.detect(r.grey, 0.0, hint);
@@ -455,7 +455,7 @@ TEST(HardCases, CloseUpTheBladesEdgesMeasureTheWidthOneTowerEdgeCannot) {
   // here; the track it keeps is checked below.
   DetectorParams measured;
   measured.upper_blade_body_to_start = false;
-  DetectorParams stand_in = measured;
+  DetectorParams stand_in = test::geometry_only(measured);
   stand_in.measured_width_min_ratio = INFINITY;
   Detector without(stand_in);
   const Detection& refused = without.detect(r.grey, r.spec.pose.roll_deg);
@@ -565,7 +565,8 @@ TEST(HardCases, ABladeAsGreyAsTheBlueSkyKeepsItsTrackInColour) {
     const test::Rendered r = render(s);
     cv::Mat chroma, scratch;
     chroma_from_bgr(r.bgr, chroma, scratch);
-    Detector detector;
+    // The geometry alone: the network sees the turbine in grey too (HubProposal).
+    Detector detector(test::geometry_only());
     started_in_grey += detector.detect(r.grey, 0.0).found;
     started_in_colour += detector.detect(r.grey, 0.0, {}, chroma_source(chroma)).found;
     SearchHint hint;

@@ -41,19 +41,21 @@ SearchHint track_on_truth(const test::Rendered& r) {
   return track;
 }
 
-// Structures view `index` of `seed` is found with the detector's rules but one (`without`) and
-// refused by all of them as too weak to start a track.
+// Structures view `index` of `seed` is found with the geometry's rules but one (`without`) and
+// refused by all of them as too weak to start a track; with the hub proposal too.
 void expect_only_that_rule_refuses(std::uint64_t seed, int index, const DetectorParams& without) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
   const SceneSpec view = test::structures_view(seed, index, k);
   const auto r = render(view);
-  Detector detector(without);
+  Detector detector(test::geometry_only(without));
   ASSERT_TRUE(detector.detect(r.grey, view.pose.roll_deg).found)
       << "structures view " << seed << "/" << index << " no longer shows the case";
-  detector.set_params(DetectorParams{});
+  detector.set_params(test::geometry_only());
   const Detection& refused = detector.detect(r.grey, view.pose.roll_deg);
   EXPECT_FALSE(refused.found);
   EXPECT_EQ(refused.failure, DetectFailure::kTooWeakToStart);
+  detector.set_params(DetectorParams{});
+  EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
 }
 
 // Structures view `seed`/`index` through the navigator: no hub on any of 10 frames.
@@ -68,18 +70,22 @@ void expect_no_hub_through_the_navigator(std::uint64_t seed, int index) {
         << f;
 }
 
-// A turbine the rule `without` lacks refuses from scratch (another of its candidates may fail
-// otherwise): found without the rule within 3 px, not with it, and kept by a track within
-// `kept_px`.
+// A turbine the rule `without` lacks refuses from scratch by the geometry alone (another of its
+// candidates may fail otherwise): found without the rule within 3 px, not with it; started on
+// all the same where the hub proposal sees it, and kept by a track, within `kept_px`.
 void expect_refused_from_scratch_but_kept(const SceneSpec& view, const DetectorParams& without,
                                           double kept_px) {
   const auto r = render(view);
-  Detector detector(without);
+  Detector detector(test::geometry_only(without));
   const Detection& without_rule = detector.detect(r.grey, view.pose.roll_deg);
   ASSERT_TRUE(without_rule.found) << "the view no longer shows the case";
   EXPECT_LT(hub_error(without_rule, r.truth), 3.0);
-  detector.set_params(DetectorParams{});
+  detector.set_params(test::geometry_only());
   EXPECT_FALSE(detector.detect(r.grey, view.pose.roll_deg).found);
+  detector.set_params(DetectorParams{});
+  const Detection& proposed = detector.detect(r.grey, view.pose.roll_deg);
+  ASSERT_TRUE(proposed.found) << to_string(proposed.failure);
+  EXPECT_LT(hub_error(proposed, r.truth), kept_px);
   const Detection& kept = detector.detect(r.grey, view.pose.roll_deg, track_on_truth(r));
   ASSERT_TRUE(kept.found) << to_string(kept.failure);
   EXPECT_LT(hub_error(kept, r.truth), kept_px);
@@ -250,7 +256,7 @@ TEST(Hub, ARotorsBladesAreAlike) {
   }
   EXPECT_LT(widest, 2.0 * narrowest);
   // Asked for chords more alike than any two blades' are, the rotor is refused.
-  DetectorParams strict;
+  DetectorParams strict = test::geometry_only();
   strict.max_chord_ratio = 1.0;
   detector.set_params(strict);
   EXPECT_FALSE(detector.detect(r.grey, 0.0).found);
@@ -379,7 +385,7 @@ TEST(Hub, NoRotorUnderWhichTheTowerGoesOnFarAboveTheHub) {
 
 TEST(Hub, ATrackIsStartedOnMoreThanTwoBladesOnOneTowerEdge) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
-  DetectorParams lax;
+  DetectorParams lax = test::geometry_only();
   lax.weak_rotor_needs_track = false;
   // Structures seed 1, view 99: a lattice pylon's leg as a tower's one edge, two of its
   // cross-arm braces as blades.
@@ -511,7 +517,7 @@ TEST(Spinner, CloseUpItMendsAHubWhereTheBladeEdgesCrossOffIt) {
   view.pose.roll_deg = -0.8824;
   view.seed = 100503939;
   const auto r = render(view);
-  DetectorParams no_spinner;
+  DetectorParams no_spinner = test::geometry_only();  // the network's hub would mend it too
   no_spinner.refine_with_spinner = false;
   Detector without(no_spinner);
   const Detection& off = without.detect(r.grey, view.pose.roll_deg);
@@ -549,7 +555,7 @@ TEST(Spinner, ItsOutlineIsFoundWhereItsVotesPeakPixelsOffItsCentre) {
 
 TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
-  DetectorParams lax;
+  DetectorParams lax = test::geometry_only();
   lax.weak_rotor_needs_track = false;
   // Structures seed 1, view 197: a building's dark face between its corner and a lighter side
   // as a tower 43 m off, a power line's two conductors as one blade body, a mast's guy wire as
@@ -570,7 +576,7 @@ TEST(Hub, ATrackIsNotStartedWhereOnlyOneOfTwoBladesSeenIsABody) {
   // blade): not started on, but kept by a track. The rule is for rotors without a spinner
   // outline (one starts a track): since session 35 the outline is found on 91/113, so the
   // spinner is not sought here.
-  DetectorParams strict;
+  DetectorParams strict = test::geometry_only();
   strict.refine_with_spinner = lax.refine_with_spinner = false;
   const std::pair<int, int> views[] = {{84, 115}, {91, 113}};
   for (const auto& [seed, index] : views) {
@@ -640,7 +646,7 @@ TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
   // structure scenes of seeds 1-10 that showed a hub with that judgement alone. Without a track
   // such a rotor needs the tower's two edges or its spinner as well.
   const Intrinsics k = Intrinsics::from_hfov(480, 270, 60.0);
-  DetectorParams lax;
+  DetectorParams lax = test::geometry_only();
   lax.weak_rotor_needs_track = false;
   BladeParams in_the_image;
   in_the_image.max_view_yaw_deg = 0.0;
@@ -667,10 +673,15 @@ TEST(Hub, ATrackIsNotStartedOnThreeBladesOnlyASideViewMakesARotor) {
   ASSERT_TRUE(side.found && side.blades.size() == 3 && !is_rotor(side.blades, in_the_image))
       << "the view no longer shows the case: " << to_string(side.failure);
   EXPECT_LT(hub_error(side, r.truth), 5.0);
-  detector.set_params(DetectorParams{});
+  detector.set_params(test::geometry_only());
   const Detection& scratch = detector.detect(r.grey, 0.0);
   EXPECT_FALSE(scratch.found);
   EXPECT_EQ(scratch.failure, DetectFailure::kTooWeakToStart);
+  // Where the hub proposal sees the turbine, it is started on.
+  detector.set_params(DetectorParams{});
+  const Detection& proposed = detector.detect(r.grey, 0.0);
+  ASSERT_TRUE(proposed.found) << to_string(proposed.failure);
+  EXPECT_LT(hub_error(proposed, r.truth), 5.0);
   const Detection& kept = detector.detect(r.grey, 0.0, track_on_truth(r));
   ASSERT_TRUE(kept.found) << to_string(kept.failure);
   EXPECT_LT(hub_error(kept, r.truth), 5.0);

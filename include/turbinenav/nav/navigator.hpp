@@ -99,6 +99,9 @@ struct WorkScale {
 struct NavFrame {
   bool detected = false;  // recognition found a hub in this frame
   bool fresh = false;     // ... and the track accepted it
+  // The hub found is the hub proposal's peak alone, no rotor fitted about it (detector.hpp).
+  bool hub_proposed = false;
+  double proposal_score = NAN;  // the network's best peak, 0-1, where it was asked
   TrackState track = TrackState::kNone;
   bool tracking() const { return track == TrackState::kTracking || track == TrackState::kCoasting; }
 

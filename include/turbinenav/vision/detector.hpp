@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -14,6 +15,7 @@
 #include "turbinenav/vision/edges.hpp"
 #include "turbinenav/vision/hub.hpp"
 #include "turbinenav/vision/hub_body.hpp"
+#include "turbinenav/vision/hub_proposal.hpp"
 #include "turbinenav/vision/lines.hpp"
 #include "turbinenav/vision/spinner.hpp"
 #include "turbinenav/vision/tower.hpp"
@@ -39,6 +41,35 @@ struct DetectorParams {
   // scale its range gives (SearchHint): the tower may be hidden, not the rotor. Never without
   // a track, which only a tower starts.
   bool rotor_at_track = true;
+  // Where no tower yields a rotor, nor the track's hub the rotor alone, the rotor is sought about
+  // the hub proposal's peaks (hub_proposal.hpp), best first, at the tower width each expects: a
+  // tower seen by one limb, or hidden by a blade, does not hide the rotor.
+  bool use_hub_proposal = true;
+  HubProposalParams proposal;
+  // A rotor that the geometry fits about a proposal this sure may start a track, where by the
+  // geometry alone it would only continue one (weak_rotor_needs_track): the network has seen a
+  // turbine's whole shape there, which a pylon's braces or a roof's edges do not make.
+  float proposal_start_score = 0.5f;
+  // Where the geometry fits no rotor about any proposal, a proposal this sure, on its closer look
+  // too, is the hub itself (Detection::hub_from_proposal): no blades, no tower, so no range or
+  // yaw from this frame, but a hub to centre and to track. Blades lost against a sky of their
+  // own grey or a tower seen by one limb do not hide a turbine's shape from the network.
+  float proposal_alone_score = 0.6f;
+  // The network is asked on every frame. From scratch a rotor the tower-first search finds is
+  // weighed against its proposals: the candidate with the network's higher belief wins unless
+  // the two are this close (a ratio), when the one fitted from a tower does. A distant
+  // turbine's tower in clear view must not win over a nearer rotor.
+  float proposal_over_tower_ratio = 2.f;
+  // A rotor found from a tower where the network's belief is below this is weighed as one it
+  // does not see at all.
+  float proposal_doubt_score = 0.05f;
+  // A rotor's hub farther than this (a fraction of the frame's height) from a sure proposal's,
+  // though within proposal_same_rotor_widths tower widths of it, is put at the proposal's: the
+  // network's error is about 1 % of the height (its closer look, tests/learn), while crossings
+  // of a blade's edge with the nacelle's or a wrong spinner circle put the geometry's tens of
+  // pixels off. Where the two agree the geometry's sub-pixel hub stands.
+  float proposal_agree_frac = 0.025f;
+  float proposal_same_rotor_widths = 6.f;
   // A three-bladed rotor always has a blade within 60 degrees of up: one of the
   // blades found must be this close (guy wires, cables and braces hang down).
   double max_upper_blade_deg = 80.0;
@@ -123,7 +154,10 @@ enum class DetectFailure {
   kNoHubBody,
   kTowerAboveHub,
   kNoHub,
-  kTooWeakToStart
+  kTooWeakToStart,
+  // A rotor found from a tower that the hub proposal outweighs (or does not see at all), where
+  // no rotor was found about its proposals either.
+  kOutweighed
 };
 
 // Smaller frames cannot show a tower and blades as lines: they are not searched.
@@ -133,7 +167,10 @@ const char* to_string(DetectFailure failure);
 // Milliseconds spent in each step of the last detection (0 for steps not reached).
 struct StageTimes {
   double edges_ms = 0.0, lines_ms = 0.0, towers_ms = 0.0, blades_ms = 0.0, hub_ms = 0.0;
-  double total_ms() const { return edges_ms + lines_ms + towers_ms + blades_ms + hub_ms; }
+  double proposal_ms = 0.0;  // the hub proposal's network
+  double total_ms() const {
+    return edges_ms + lines_ms + towers_ms + blades_ms + hub_ms + proposal_ms;
+  }
 };
 
 struct Detection {
@@ -155,8 +192,12 @@ struct Detection {
   std::vector<Blade> blades;  // after voting
   std::vector<Blade> rejected_blades;
   HubIntersections intersections;
-  std::vector<BladeAxis> axes;  // sub-pixel blade axes, when they refined the hub
-  Spinner spinner;              // its outline, when it placed the hub
+  std::vector<BladeAxis> axes;         // sub-pixel blade axes, when they refined the hub
+  Spinner spinner;                     // its outline, when it placed the hub
+  std::vector<HubProposal> proposals;  // the hub proposal's peaks, when it was asked
+  int proposal_index = -1;             // the one the rotor was found about, if any
+  bool hub_from_proposal = false;      // the hub is that proposal's peak, no rotor fitted
+  bool hub_moved_to_proposal = false;  // a rotor was fitted, its hub put at the proposal's
   cv::Point2f hub{NAN, NAN};
   cv::Rect window;      // the part of the frame searched ...
   cv::Size window_of;   // ... and the frame's size
@@ -211,6 +252,16 @@ class Detector {
   void order_towers(const SearchHint& hint);
   bool try_tower(int index, cv::Size size, double roll_deg, const SearchHint& hint);
   bool try_tracked_rotor(cv::Size size, double roll_deg, const SearchHint& hint);
+  void propose(const cv::Mat& grey);  // runs the network once per detection
+  bool try_proposals(const cv::Mat& grey, double roll_deg, const SearchHint& hint);
+  void take_proposed_hub_where_they_disagree();
+  // Segments radiate from r.hub within max_upper_blade_deg of up, as a rotor's blades do.
+  bool upper_blade_lines(double roll_deg);
+  // The proposals' peaks outweigh the network's belief at the rotor found from a tower.
+  bool proposals_outweigh_found() const;
+  // The rotor alone about `hub` at the scale of `tower_width_px`, no tower gating it.
+  bool try_rotor_at(cv::Point2f hub, float tower_width_px, cv::Size size, double roll_deg,
+                    const SearchHint& hint);
   // Blades, hub and their bodies about `tower` (its axis gates the hub) from r.hub_guess.
   bool find_rotor(const Tower& tower, cv::Size size, double roll_deg, const SearchHint& hint);
   // Blades about r.hub_guess from the segments within `radius`, voted into a rotor with a blade
@@ -257,8 +308,11 @@ class Detector {
   std::vector<BladeAxis> axes_, seed_axes_;
   std::vector<double> directions_;
   SpinnerFinder spinner_finder_;
-  const ChromaSource* chroma_ = nullptr;  // this detection's colour, if any
-  cv::Mat neutral_;                       // its distance from neutral, made once per detection
+  std::unique_ptr<HubProposer> proposer_;  // made when first asked
+  float proposal_score_ = -1.f;            // of the proposal being tried, else -1
+  bool proposed_ = false;                  // this detection's proposals are made
+  const ChromaSource* chroma_ = nullptr;   // this detection's colour, if any
+  cv::Mat neutral_;                        // its distance from neutral, made once per detection
   bool neutral_made_ = false;
 };
 
