@@ -11,11 +11,15 @@
 // sets also the range (given, median error) and the yaw (given, median error, sign right
 // where |yaw| >= 10 deg). The even rows (the half to tune on) and the odd rows (the half to
 // check on) are apart. Rendered views count only with the rotor centre in view and two blades.
+// A rendered set may also hold flown approaches (sequences.csv): each is run in order through
+// one navigator, as a recorded flight is, and reported apart (run_sequences).
 //
-//   turbinenav-accuracy --set DIR [--hfov DEG] [--floor FRACTION] [--list]
+//   turbinenav-accuracy --set DIR [--hfov DEG] [--floor FRACTION] [--tracked-floor FRACTION]
+//                       [--list]
 //   turbinenav-accuracy --set DIR --check-truth
 //
-// Exit status 0, or 3 when the share within 10 px is below --floor, 1 on an error.
+// Exit status 0, or 3 when the share within 10 px is below --floor (views) or --tracked-floor
+// (the approaches' frames), 1 on an error.
 // --check-truth only reads a rendered set's checks of its projected truth against the masks
 // rendered with it (mask_width_err_px, mask_axis_err_px) and fails (4) past 0.5 px.
 #include <algorithm>
@@ -83,7 +87,7 @@ struct Outcome {
   const char* failure = "";  // why the last frame's recognition found no hub
 };
 
-Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames) {
+NavigatorParams params_for(const Row& truth) {
   NavigatorParams params;
   if (truth.count("tower_top_diameter")) {
     TurbineModel& t = params.turbine;
@@ -94,7 +98,13 @@ Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames)
     t.blade_length = number(truth, "blade_length");
     t.spinner_diameter = number(truth, "spinner_diameter", 0.0);
   }
-  Navigator navigator(params);
+  return params;
+}
+
+// One frame through `navigator`, as the element gives it: grey, colour on demand, the camera's
+// attitude and field of view.
+Outcome step(Navigator& navigator, const cv::Mat& bgr, const Row& truth, double hfov_deg,
+             double time_s) {
   cv::Mat grey, chroma, scratch;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   const Intrinsics camera =
@@ -103,17 +113,22 @@ Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames)
     if (chroma.empty()) chroma_from_bgr(bgr, chroma, scratch);
     return chroma;
   };
-  const double roll = number(truth, "camera_roll_deg", 0.0);
-  const double pitch = number(truth, "camera_pitch_deg", 0.0);
-  NavFrame f;
-  for (int i = 0; i < frames; ++i)
-    f = navigator.process(grey, 0.1 * i, roll, pitch, camera, 0.0, colour);
+  const NavFrame f = navigator.process(grey, time_s, number(truth, "camera_roll_deg", 0.0),
+                                       number(truth, "camera_pitch_deg", 0.0), camera, 0.0, colour);
   Outcome o;
   o.failure = to_string(navigator.detection().failure);
   if (!f.tracking()) return o;
   o.hub = {f.hub.x(), f.hub.y()};
   o.distance_m = f.distance_m;
   o.yaw_deg = f.yaw_deg;
+  return o;
+}
+
+Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames) {
+  Navigator navigator(params_for(truth));
+  Outcome o;
+  for (int i = 0; i < frames; ++i)
+    o = step(navigator, bgr, truth, hfov_deg, 0.1 * i);
   return o;
 }
 
@@ -202,11 +217,99 @@ int check_projected_truth(const std::vector<Row>& rows) {
   return checked > 0 && bad == 0 ? 0 : 4;
 }
 
+// The outcome on one image or frame, under each of `names`.
+void tally(const Outcome& o, const Row& r, const std::vector<std::string>& names,
+           std::map<std::string, Figures>& figures, std::vector<std::string>& order) {
+  const double error = std::isfinite(o.hub.x)
+                           ? std::hypot(o.hub.x - number(r, "hub_x"), o.hub.y - number(r, "hub_y"))
+                           : INFINITY;
+  const double truth_m = number(r, "distance_tower_m"), truth_yaw = number(r, "yaw_deg");
+  for (const std::string& name : names) {
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+    Figures& f = figures[name];
+    f.hub_px.push_back(error);
+    f.hubs += std::isfinite(error);
+    f.within += error <= 10.0;
+    if (!std::isfinite(error)) continue;
+    if (std::isfinite(o.distance_m)) f.range_frac.push_back(std::abs(o.distance_m / truth_m - 1));
+    if (std::isfinite(o.yaw_deg)) {
+      f.yaw_deg.push_back(std::abs(o.yaw_deg - truth_yaw));
+      if (std::abs(truth_yaw) >= 10.0) {
+        ++f.yaw_signs;
+        f.yaw_signs_right += (o.yaw_deg > 0) == (truth_yaw > 0);
+      }
+    }
+  }
+}
+
+void list_outcome(const Outcome& o, const Row& r) {
+  const double error = std::isfinite(o.hub.x)
+                           ? std::hypot(o.hub.x - number(r, "hub_x"), o.hub.y - number(r, "hub_y"))
+                           : INFINITY;
+  std::printf("%-16s hub %s %.1f px, range %.1f m (%.1f), yaw %.1f deg (%.1f) (%s)\n",
+              r.at("file").c_str(), std::isfinite(error) ? "given" : "none", error, o.distance_m,
+              number(r, "distance_tower_m"), o.yaw_deg, number(r, "yaw_deg"), o.failure);
+}
+
+// The flown approaches of sequences.csv, each through one navigator in order at its frames'
+// times: what a UAV closing in would be told. Besides the figures by condition, the longest
+// time any sequence's range stayed put (within 0.5 %) while the truth moved by more than 10 %.
+// Returns the share of frames tracked within 10 px, or -1 when the set has no sequences.
+double run_sequences(const std::string& set, double hfov_deg, bool list) {
+  const std::vector<Row> rows = read_csv(set + "/sequences.csv");
+  if (rows.empty()) return -1.0;
+  std::map<std::string, Figures> figures;
+  std::vector<std::string> order = {"all", "tune half (even)", "check half (odd)"};
+  std::map<int, Navigator> navigators;
+  double longest_stale_s = 0.0;
+  struct Held {
+    double value = NAN, truth = NAN, since_s = NAN;
+  };
+  std::map<int, Held> held;
+  for (const Row& r : rows) {
+    const int sequence = static_cast<int>(number(r, "sequence"));
+    auto it = navigators.find(sequence);
+    if (it == navigators.end()) it = navigators.emplace(sequence, params_for(r)).first;
+    const cv::Mat bgr = cv::imread(set + "/images/" + r.at("file"), cv::IMREAD_COLOR);
+    if (bgr.empty()) {
+      std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), r.at("file").c_str());
+      return 0.0;
+    }
+    const double time_s = number(r, "time_s");
+    const Outcome o = step(it->second, bgr, r, hfov_deg, time_s);
+    if (list) list_outcome(o, r);
+    const double truth_m = number(r, "distance_tower_m");
+    Held& h = held[sequence];
+    if (!(std::abs(o.distance_m / h.value - 1.0) <= 0.005)) h = {o.distance_m, truth_m, time_s};
+    if (std::isfinite(h.value) && std::abs(truth_m / h.truth - 1.0) > 0.10)
+      longest_stale_s = std::max(longest_stale_s, time_s - h.since_s);
+    if (number(r, "hub_in_view") != 1 || number(r, "blades_in_view") < 2) continue;
+    const std::vector<std::string> names = {"all",
+                                            sequence % 2 ? "check half (odd)" : "tune half (even)",
+                                            "sequence " + std::to_string(sequence),
+                                            truth_m < 40   ? "range 20-40 m"
+                                            : truth_m < 80 ? "range 40-80 m"
+                                                           : "range 80-120 m"};
+    tally(o, r, names, figures, order);
+  }
+  std::sort(order.begin() + 3, order.end());
+  std::printf("\nflown approaches (tracked, in order):\n");
+  print(figures, order, true);
+  const Figures& all = figures["all"];
+  const double share =
+      all.hub_px.empty() ? 0.0 : static_cast<double>(all.within) / all.hub_px.size();
+  std::printf(
+      "rendered approaches: tracked within 10 px on %d of %zu frames (%.0f %%); range held "
+      "while the truth moved > 10 %%: at most %.1f s\n",
+      all.within, all.hub_px.size(), 100.0 * share, longest_stale_s);
+  return share;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string set;
-  double hfov_deg = 60.0, floor = 0.0;
+  double hfov_deg = 60.0, floor = 0.0, tracked_floor = 0.0;
   bool list = false, check_truth = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -220,6 +323,8 @@ int main(int argc, char** argv) {
       hfov_deg = std::atof(argv[++i]);
     } else if (i + 1 < argc && a == "--floor") {
       floor = std::atof(argv[++i]);
+    } else if (i + 1 < argc && a == "--tracked-floor") {
+      tracked_floor = std::atof(argv[++i]);
     } else {
       set.clear();
       break;
@@ -249,33 +354,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     const Outcome o = hover(bgr, r, hfov_deg, 5);
-    const double error = std::isfinite(o.hub.x) ? std::hypot(o.hub.x - number(r, "hub_x"),
-                                                             o.hub.y - number(r, "hub_y"))
-                                                : INFINITY;
-    const double truth_m = number(r, "distance_tower_m"), truth_yaw = number(r, "yaw_deg");
-    if (list)
-      std::printf("%-16s hub %s %.1f px, range %.1f m (%.1f), yaw %.1f deg (%.1f) (%s)\n",
-                  r.at("file").c_str(), std::isfinite(error) ? "given" : "none", error,
-                  o.distance_m, truth_m, o.yaw_deg, truth_yaw, o.failure);
+    if (list) list_outcome(o, r);
     std::vector<std::string> names = {"all", k % 2 ? "check half (odd)" : "tune half (even)"};
     for (const std::string& c : conditions(r, rendered))
       names.push_back(c);
-    for (const std::string& name : names) {
-      if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
-      Figures& f = figures[name];
-      f.hub_px.push_back(error);
-      f.hubs += std::isfinite(error);
-      f.within += error <= 10.0;
-      if (!std::isfinite(error)) continue;
-      if (std::isfinite(o.distance_m)) f.range_frac.push_back(std::abs(o.distance_m / truth_m - 1));
-      if (std::isfinite(o.yaw_deg)) {
-        f.yaw_deg.push_back(std::abs(o.yaw_deg - truth_yaw));
-        if (std::abs(truth_yaw) >= 10.0) {
-          ++f.yaw_signs;
-          f.yaw_signs_right += (o.yaw_deg > 0) == (truth_yaw > 0);
-        }
-      }
-    }
+    tally(o, r, names, figures, order);
   }
   std::sort(order.begin() + 3, order.end());
   print(figures, order, rendered);
@@ -285,5 +368,7 @@ int main(int argc, char** argv) {
   std::printf("%s: hub within 10 px on %d of %zu (%.0f %%)\n",
               rendered ? "rendered views" : "real photographs", all.within, all.hub_px.size(),
               100.0 * share);
+  const double tracked = rendered ? run_sequences(set, hfov_deg, list) : -1.0;
+  if (tracked >= 0.0 && tracked + 1e-9 < tracked_floor) return 3;
   return share + 1e-9 < floor ? 3 : 0;
 }
