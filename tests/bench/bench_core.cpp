@@ -26,6 +26,7 @@
 #include "turbinenav/draw/overlay.hpp"
 #include "turbinenav/estimation/estimator.hpp"
 #include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/vision/hub_proposal.hpp"
 
 using namespace turbinenav;
 
@@ -241,10 +242,11 @@ NavigatorParams params_for(const test::Rendered& r) {
   return p;
 }
 
-void core_steady(benchmark::State& state, bool spinner) {
+void core_steady(benchmark::State& state, bool spinner, bool proposal = true) {
   const Clip& c = clip_of(state);
   NavigatorParams params = params_for(c.steady.front());
   params.detector.refine_with_spinner = spinner;
+  params.detector.use_hub_proposal = proposal;
   Navigator navigator(params);
   // One pass of the approach first: buffers sized, the track established.
   double t = 0.0;
@@ -279,6 +281,29 @@ void BM_CoreSteady(benchmark::State& state) {
 // What the spinner's outline costs and gains (DetectorParams::refine_with_spinner).
 void BM_CoreSteadyWithoutSpinner(benchmark::State& state) {
   core_steady(state, false);
+}
+// What the hub proposal costs and gains on a steady track (DetectorParams::use_hub_proposal).
+void BM_CoreSteadyWithoutProposal(benchmark::State& state) {
+  core_steady(state, true, false);
+}
+
+// The hub proposal's network alone, both looks, on the frames from scratch.
+void BM_HubProposal(benchmark::State& state) {
+  const Clip& c = clip_of(state);
+  HubProposer proposer;
+  std::vector<double> errors;
+  size_t i = 0;
+  for (auto _ : state) {
+    const test::Rendered& r = c.scratch[i++ % c.scratch.size()];
+    const std::vector<HubProposal>& p = proposer.propose(r.grey, HubProposalParams{});
+    state.PauseTiming();
+    if (!p.empty() && r.truth.hub_in_view)
+      errors.push_back(
+          std::hypot(p[0].hub.x - r.truth.hub_px.x(), p[0].hub.y - r.truth.hub_px.y()));
+    state.ResumeTiming();
+  }
+  state.counters["hub_px"] = median(errors);
+  label(state);
 }
 
 void BM_CoreFromScratch(benchmark::State& state) {
@@ -328,6 +353,8 @@ BENCHMARK(BM_Guidance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Overlay)->Apply(sizes);
 BENCHMARK(BM_CoreSteady)->Apply(sizes);
 BENCHMARK(BM_CoreSteadyWithoutSpinner)->Apply(sizes);
+BENCHMARK(BM_CoreSteadyWithoutProposal)->Apply(sizes);
+BENCHMARK(BM_HubProposal)->Apply(sizes);
 BENCHMARK(BM_CoreFromScratch)->Apply(sizes);
 
 int main(int argc, char** argv) {
