@@ -80,11 +80,12 @@ endif
 
 # The views Blender rendered (tests/data/blender, made by scripts/render-blender-set.sh): their
 # projected truth against the masks rendered with them, and the accuracy program on them, which
-# fails below today's share of hubs within 10 px (80 %); the aims are in the README.
+# fails below today's share of hubs within 10 px (80 %) and, on the flown approaches, of frames
+# tracked within 10 px (92 %); the aims are in the README.
 blender_set = meson.project_source_root() / 'tests' / 'data' / 'blender'
 test('blender-truth', accuracy_tool, args : ['--set', blender_set, '--check-truth'],
   suite : 'accuracy', timeout : 60)
-test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.79'],
+test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.79', '--tracked-floor', '0.91'],
   suite : 'accuracy', timeout : 600, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take
