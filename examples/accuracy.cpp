@@ -11,6 +11,11 @@
 // sets also the range (given, median error) and the yaw (given, median error, sign right
 // where |yaw| >= 10 deg). The even rows (the half to tune on) and the odd rows (the half to
 // check on) are apart. Rendered views count only with the rotor centre in view and two blades.
+// After each rendered table, the share of range and yaw errors within one and three of the
+// sigmas given (calibrated sigmas put 68 % and 99.7 % there). --list prints each image or
+// frame: the hub's error, the range and yaw given against the truth, this frame's own readings
+// with their sigmas and what gave them, and the hub proposal's expected tower width against
+// the truth's.
 // A rendered set may also hold flown approaches (sequences.csv): each is run in order through
 // one navigator, as a recorded flight is, and reported apart (run_sequences).
 //
@@ -26,7 +31,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,55 +39,25 @@
 #include <opencv2/imgproc.hpp>
 
 #include "turbinenav/nav/navigator.hpp"
+#include "turbinenav/scene/csv_table.hpp"
 #include "turbinenav/video/chroma.hpp"
 
 using namespace turbinenav;
 
 namespace {
 
-using Row = std::map<std::string, std::string>;
-
-// The CSV's cells, a quoted cell's commas kept.
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (const char c : line) {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted)
-      out.emplace_back();
-    else if (c != '\r')
-      out.back() += c;
-  }
-  return out;
-}
-
-std::vector<Row> read_csv(const std::string& path) {
-  std::vector<Row> rows;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  const std::vector<std::string> header = cells(line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> c = cells(line);
-    if (c.size() < header.size()) continue;
-    Row r;
-    for (std::size_t i = 0; i < header.size(); ++i)
-      r[header[i]] = c[i];
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-double number(const Row& r, const char* key, double fallback = NAN) {
-  const auto it = r.find(key);
-  return it == r.end() || it->second.empty() ? fallback : std::atof(it->second.c_str());
-}
+using Row = CsvRow;
 
 // What the navigator knows after `frames` frames of `bgr` at 10 Hz.
 struct Outcome {
   cv::Point2d hub{NAN, NAN};  // tracked
   double distance_m = NAN, yaw_deg = NAN;
+  double distance_sigma_m = NAN, yaw_sigma_deg = NAN;
+  double distance_measured_m = NAN, distance_measured_sigma_m = NAN;  // this frame's alone
+  const char* range_reason = "";
+  double yaw_measured_deg = NAN, yaw_measured_sigma_deg = NAN;
+  const char* yaw_source = "";
+  double expected_width_ratio = NAN;
   const char* failure = "";  // why the last frame's recognition found no hub
 };
 
@@ -91,12 +65,12 @@ NavigatorParams params_for(const Row& truth) {
   NavigatorParams params;
   if (truth.count("tower_top_diameter")) {
     TurbineModel& t = params.turbine;
-    t.tower_top_diameter = number(truth, "tower_top_diameter");
-    t.tower_base_diameter = number(truth, "tower_base_diameter");
-    t.tower_height = number(truth, "tower_height");
-    t.hub_offset = number(truth, "hub_offset");
-    t.blade_length = number(truth, "blade_length");
-    t.spinner_diameter = number(truth, "spinner_diameter", 0.0);
+    t.tower_top_diameter = csv_number(truth, "tower_top_diameter");
+    t.tower_base_diameter = csv_number(truth, "tower_base_diameter");
+    t.tower_height = csv_number(truth, "tower_height");
+    t.hub_offset = csv_number(truth, "hub_offset");
+    t.blade_length = csv_number(truth, "blade_length");
+    t.spinner_diameter = csv_number(truth, "spinner_diameter", 0.0);
   }
   return params;
 }
@@ -108,19 +82,30 @@ Outcome step(Navigator& navigator, const cv::Mat& bgr, const Row& truth, double 
   cv::Mat grey, chroma, scratch;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   const Intrinsics camera =
-      Intrinsics::from_hfov(bgr.cols, bgr.rows, number(truth, "hfov_deg", hfov_deg));
+      Intrinsics::from_hfov(bgr.cols, bgr.rows, csv_number(truth, "hfov_deg", hfov_deg));
   const ChromaSource colour = [&]() -> const cv::Mat& {
     if (chroma.empty()) chroma_from_bgr(bgr, chroma, scratch);
     return chroma;
   };
-  const NavFrame f = navigator.process(grey, time_s, number(truth, "camera_roll_deg", 0.0),
-                                       number(truth, "camera_pitch_deg", 0.0), camera, 0.0, colour);
+  const NavFrame f =
+      navigator.process(grey, time_s, csv_number(truth, "camera_roll_deg", 0.0),
+                        csv_number(truth, "camera_pitch_deg", 0.0), camera, 0.0, colour);
   Outcome o;
   o.failure = to_string(navigator.detection().failure);
   if (!f.tracking()) return o;
   o.hub = {f.hub.x(), f.hub.y()};
   o.distance_m = f.distance_m;
   o.yaw_deg = f.yaw_deg;
+  o.distance_sigma_m = f.distance_sigma_m;
+  o.yaw_sigma_deg = f.yaw_sigma_deg;
+  o.distance_measured_m = f.distance_measured_m;
+  o.range_reason = navigator.estimate().range.reason;
+  o.distance_measured_sigma_m = navigator.estimate().range.sigma_m;
+  o.yaw_measured_deg = f.yaw_measured_deg;
+  o.expected_width_ratio = navigator.detection().expected_tower_width_px *
+                           navigator.work_scale().factor / csv_number(truth, "tower_width_top_px");
+  o.yaw_measured_sigma_deg = navigator.estimate().yaw.sigma_deg;
+  o.yaw_source = navigator.estimate().yaw.source_name();
   return o;
 }
 
@@ -136,6 +121,7 @@ Outcome hover(const cv::Mat& bgr, const Row& truth, double hfov_deg, int frames)
 struct Figures {
   std::vector<double> hub_px;  // infinite where no hub was given
   std::vector<double> range_frac, yaw_deg;
+  std::vector<double> range_sigmas, yaw_sigmas;  // each error in its own sigmas
   int hubs = 0, within = 0, yaw_signs = 0, yaw_signs_right = 0;
 };
 
@@ -177,14 +163,33 @@ void print(const std::map<std::string, Figures>& figures, const std::vector<std:
   }
 }
 
+// Whether the sigmas given are honest: the share of errors within one and three of them.
+void print_calibration(const std::map<std::string, Figures>& figures) {
+  auto within = [](const std::vector<double>& z, double k) {
+    return percent(
+        static_cast<int>(std::count_if(z.begin(), z.end(), [k](double e) { return e <= k; })),
+        z.size());
+  };
+  for (const char* name : {"all", "tune half (even)", "check half (odd)"}) {
+    const auto it = figures.find(name);
+    if (it == figures.end()) continue;
+    const Figures& f = it->second;
+    std::printf(
+        "sigma, %s: range within 1 sigma %.0f %%, 3 sigma %.0f %%; yaw within 1 sigma %.0f %%, "
+        "3 sigma %.0f %%\n",
+        name, within(f.range_sigmas, 1.0), within(f.range_sigmas, 3.0), within(f.yaw_sigmas, 1.0),
+        within(f.yaw_sigmas, 3.0));
+  }
+}
+
 // The conditions an image belongs to, beyond "all" and its half.
 std::vector<std::string> conditions(const Row& r, bool rendered) {
   if (!rendered) {
     const std::string file = r.at("file");
-    return {number(r, "turbines_in_view", 1) > 1 ? "several turbines" : "one turbine",
+    return {csv_number(r, "turbines_in_view", 1) > 1 ? "several turbines" : "one turbine",
             "view " + r.at("view"), "source " + file.substr(0, file.find('_'))};
   }
-  const double d = number(r, "distance_tower_m"), yaw = std::abs(number(r, "yaw_deg"));
+  const double d = csv_number(r, "distance_tower_m"), yaw = std::abs(csv_number(r, "yaw_deg"));
   return {d < 30   ? "range 15-30 m"
           : d < 60 ? "range 30-60 m"
                    : "range 60-120 m",
@@ -199,7 +204,8 @@ int check_projected_truth(const std::vector<Row>& rows) {
   int checked = 0, bad = 0;
   double worst_width = 0.0, worst_axis = 0.0;
   for (const Row& r : rows) {
-    const double width = number(r, "mask_width_err_px"), axis = number(r, "mask_axis_err_px");
+    const double width = csv_number(r, "mask_width_err_px"),
+                 axis = csv_number(r, "mask_axis_err_px");
     if (!std::isfinite(width) || !std::isfinite(axis)) continue;
     ++checked;
     worst_width = std::max(worst_width, std::abs(width));
@@ -217,13 +223,18 @@ int check_projected_truth(const std::vector<Row>& rows) {
   return checked > 0 && bad == 0 ? 0 : 4;
 }
 
+// How far the hub given is from the truth's (infinite where none was given).
+double hub_error_px(const Outcome& o, const Row& r) {
+  return std::isfinite(o.hub.x)
+             ? std::hypot(o.hub.x - csv_number(r, "hub_x"), o.hub.y - csv_number(r, "hub_y"))
+             : INFINITY;
+}
+
 // The outcome on one image or frame, under each of `names`.
 void tally(const Outcome& o, const Row& r, const std::vector<std::string>& names,
            std::map<std::string, Figures>& figures, std::vector<std::string>& order) {
-  const double error = std::isfinite(o.hub.x)
-                           ? std::hypot(o.hub.x - number(r, "hub_x"), o.hub.y - number(r, "hub_y"))
-                           : INFINITY;
-  const double truth_m = number(r, "distance_tower_m"), truth_yaw = number(r, "yaw_deg");
+  const double error = hub_error_px(o, r);
+  const double truth_m = csv_number(r, "distance_tower_m"), truth_yaw = csv_number(r, "yaw_deg");
   for (const std::string& name : names) {
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
     Figures& f = figures[name];
@@ -231,9 +242,13 @@ void tally(const Outcome& o, const Row& r, const std::vector<std::string>& names
     f.hubs += std::isfinite(error);
     f.within += error <= 10.0;
     if (!std::isfinite(error)) continue;
-    if (std::isfinite(o.distance_m)) f.range_frac.push_back(std::abs(o.distance_m / truth_m - 1));
+    if (std::isfinite(o.distance_m)) {
+      f.range_frac.push_back(std::abs(o.distance_m / truth_m - 1));
+      f.range_sigmas.push_back(std::abs(o.distance_m - truth_m) / o.distance_sigma_m);
+    }
     if (std::isfinite(o.yaw_deg)) {
       f.yaw_deg.push_back(std::abs(o.yaw_deg - truth_yaw));
+      f.yaw_sigmas.push_back(std::abs(o.yaw_deg - truth_yaw) / o.yaw_sigma_deg);
       if (std::abs(truth_yaw) >= 10.0) {
         ++f.yaw_signs;
         f.yaw_signs_right += (o.yaw_deg > 0) == (truth_yaw > 0);
@@ -243,12 +258,14 @@ void tally(const Outcome& o, const Row& r, const std::vector<std::string>& names
 }
 
 void list_outcome(const Outcome& o, const Row& r) {
-  const double error = std::isfinite(o.hub.x)
-                           ? std::hypot(o.hub.x - number(r, "hub_x"), o.hub.y - number(r, "hub_y"))
-                           : INFINITY;
-  std::printf("%-16s hub %s %.1f px, range %.1f m (%.1f), yaw %.1f deg (%.1f) (%s)\n",
-              r.at("file").c_str(), std::isfinite(error) ? "given" : "none", error, o.distance_m,
-              number(r, "distance_tower_m"), o.yaw_deg, number(r, "yaw_deg"), o.failure);
+  const double error = hub_error_px(o, r);
+  std::printf(
+      "%-16s hub %s %.1f px, range %.1f m (%.1f; read %.1f+-%.1f %s), yaw %.1f deg (%.1f; read "
+      "%.1f+-%.1f %s) (%s), proposal's tower width x%.2f the truth's\n",
+      r.at("file").c_str(), std::isfinite(error) ? "given" : "none", error, o.distance_m,
+      csv_number(r, "distance_tower_m"), o.distance_measured_m, o.distance_measured_sigma_m,
+      o.range_reason, o.yaw_deg, csv_number(r, "yaw_deg"), o.yaw_measured_deg,
+      o.yaw_measured_sigma_deg, o.yaw_source, o.failure, o.expected_width_ratio);
 }
 
 // The flown approaches of sequences.csv, each through one navigator in order at its frames'
@@ -256,7 +273,7 @@ void list_outcome(const Outcome& o, const Row& r) {
 // time any sequence's range stayed put (within 0.5 %) while the truth moved by more than 10 %.
 // Returns the share of frames tracked within 10 px, or -1 when the set has no sequences.
 double run_sequences(const std::string& set, double hfov_deg, bool list) {
-  const std::vector<Row> rows = read_csv(set + "/sequences.csv");
+  const std::vector<Row> rows = read_csv_table(set + "/sequences.csv");
   if (rows.empty()) return -1.0;
   std::map<std::string, Figures> figures;
   std::vector<std::string> order = {"all", "tune half (even)", "check half (odd)"};
@@ -267,7 +284,7 @@ double run_sequences(const std::string& set, double hfov_deg, bool list) {
   };
   std::map<int, Held> held;
   for (const Row& r : rows) {
-    const int sequence = static_cast<int>(number(r, "sequence"));
+    const int sequence = static_cast<int>(csv_number(r, "sequence"));
     auto it = navigators.find(sequence);
     if (it == navigators.end()) it = navigators.emplace(sequence, params_for(r)).first;
     const cv::Mat bgr = cv::imread(set + "/images/" + r.at("file"), cv::IMREAD_COLOR);
@@ -275,15 +292,15 @@ double run_sequences(const std::string& set, double hfov_deg, bool list) {
       std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), r.at("file").c_str());
       return 0.0;
     }
-    const double time_s = number(r, "time_s");
+    const double time_s = csv_number(r, "time_s");
     const Outcome o = step(it->second, bgr, r, hfov_deg, time_s);
     if (list) list_outcome(o, r);
-    const double truth_m = number(r, "distance_tower_m");
+    const double truth_m = csv_number(r, "distance_tower_m");
     Held& h = held[sequence];
     if (!(std::abs(o.distance_m / h.value - 1.0) <= 0.005)) h = {o.distance_m, truth_m, time_s};
     if (std::isfinite(h.value) && std::abs(truth_m / h.truth - 1.0) > 0.10)
       longest_stale_s = std::max(longest_stale_s, time_s - h.since_s);
-    if (number(r, "hub_in_view") != 1 || number(r, "blades_in_view") < 2) continue;
+    if (csv_number(r, "hub_in_view") != 1 || csv_number(r, "blades_in_view") < 2) continue;
     const std::vector<std::string> names = {"all",
                                             sequence % 2 ? "check half (odd)" : "tune half (even)",
                                             "sequence " + std::to_string(sequence),
@@ -295,6 +312,7 @@ double run_sequences(const std::string& set, double hfov_deg, bool list) {
   std::sort(order.begin() + 3, order.end());
   std::printf("\nflown approaches (tracked, in order):\n");
   print(figures, order, true);
+  print_calibration(figures);
   const Figures& all = figures["all"];
   const double share =
       all.hub_px.empty() ? 0.0 : static_cast<double>(all.within) / all.hub_px.size();
@@ -330,9 +348,9 @@ int main(int argc, char** argv) {
       break;
     }
   }
-  std::vector<Row> rows = read_csv(set + "/labels.csv");
+  std::vector<Row> rows = read_csv_table(set + "/labels.csv");
   const bool rendered = rows.empty();
-  if (rendered) rows = read_csv(set + "/views.csv");
+  if (rendered) rows = read_csv_table(set + "/views.csv");
   if (set.empty() || rows.empty()) {
     std::fprintf(stderr,
                  "usage: %s --set DIR [--hfov DEG] [--floor FRACTION] [--list]\n"
@@ -347,7 +365,8 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     // A rendered view counts with the rotor centre and two blades in it, as the targets say.
-    if (rendered && (number(r, "hub_in_view") != 1 || number(r, "blades_in_view") < 2)) continue;
+    if (rendered && (csv_number(r, "hub_in_view") != 1 || csv_number(r, "blades_in_view") < 2))
+      continue;
     const cv::Mat bgr = cv::imread(set + "/images/" + r.at("file"), cv::IMREAD_COLOR);
     if (bgr.empty()) {
       std::fprintf(stderr, "cannot read %s/images/%s\n", set.c_str(), r.at("file").c_str());
@@ -362,6 +381,7 @@ int main(int argc, char** argv) {
   }
   std::sort(order.begin() + 3, order.end());
   print(figures, order, rendered);
+  if (rendered) print_calibration(figures);
   const Figures& all = figures["all"];
   const double share =
       all.hub_px.empty() ? 0.0 : static_cast<double>(all.within) / all.hub_px.size();

@@ -8,6 +8,7 @@ core_sources = files(
   'scene/scenario.cpp',
   'scene/structures_mesh.cpp',
   'scene/scene.cpp',
+  'scene/csv_table.cpp',
   'scene/truth_csv.cpp',
   'scene/turbine_mesh.cpp',
   'scene/uav_parts.cpp',
@@ -62,6 +63,7 @@ core_sources = files(
   'tracking/camera_turn.cpp',
   'tracking/hub_tracker.cpp',
   'tracking/held_estimate.cpp',
+  'tracking/rate_filter.cpp',
   'tracking/scalar_filter.cpp',
 )
 

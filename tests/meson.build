@@ -31,6 +31,8 @@ unit_tests = {
   'track-start' : ['unit/test_track_start.cpp', ['TrackStart']],
   'tracking' : ['unit/test_tracking.cpp',
     ['CameraTurn', 'HeldEstimate', 'HubTracker', 'ScalarFilter']],
+  'rate-filter' : ['unit/test_rate_filter.cpp', ['RateFilter']],
+  'recorded-approach' : ['unit/test_recorded_approach.cpp', ['RecordedApproach']],
   'blade-chord' : ['unit/test_blade_chord.cpp', ['BladeChord']],
   'guidance' : ['unit/test_guidance.cpp', ['Guidance']],
   'rotor-clearance' : ['unit/test_rotor_clearance.cpp', ['RotorClearance']],
@@ -85,7 +87,7 @@ endif
 blender_set = meson.project_source_root() / 'tests' / 'data' / 'blender'
 test('blender-truth', accuracy_tool, args : ['--set', blender_set, '--check-truth'],
   suite : 'accuracy', timeout : 60)
-test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.79', '--tracked-floor', '0.91'],
+test('accuracy-blender', accuracy_tool, args : ['--set', blender_set, '--floor', '0.79', '--tracked-floor', '0.93'],
   suite : 'accuracy', timeout : 600, verbose : true)
 
 # The loop closed in simulation; prints success rate, times and clearances. Its flights take

@@ -220,7 +220,9 @@ static void handle_event(GstMavlinkSink* self, const SessionEvent& e, double now
       if (st.last_attitude_s >= 0.0 && now - st.last_attitude_s < 1.0 / attitude_rate_hz) break;
       st.last_attitude_s = now;
       GstEvent* ev = gst_turbine_nav_attitude_event_new(e.roll_deg, e.pitch_deg, e.yaw_rate_dps);
-      if (ev) gst_pad_push_event(GST_BASE_SINK_PAD(self), ev);
+      if (!ev) break;
+      gst_turbine_nav_attitude_event_set_velocity(ev, e.forward_mps, e.right_mps, e.down_mps);
+      gst_pad_push_event(GST_BASE_SINK_PAD(self), ev);
       break;
     }
     case SessionEvent::Kind::kStatusText:

@@ -27,3 +27,31 @@ gboolean gst_turbine_nav_attitude_event_parse(GstEvent* event, gdouble* roll_deg
   if (yaw_rate_dps) *yaw_rate_dps = yaw_rate;
   return TRUE;
 }
+
+void gst_turbine_nav_attitude_event_set_velocity(GstEvent* event, gdouble forward_mps,
+                                                 gdouble right_mps, gdouble down_mps) {
+  g_return_if_fail(GST_IS_EVENT(event));
+  if (!isfinite(forward_mps) || !isfinite(right_mps) || !isfinite(down_mps)) return;
+  GstStructure* s = gst_event_writable_structure(event);
+  g_return_if_fail(s != NULL && gst_structure_has_name(s, GST_TURBINE_NAV_ATTITUDE_EVENT_NAME));
+  gst_structure_set(s, "forward", G_TYPE_DOUBLE, forward_mps, "right", G_TYPE_DOUBLE, right_mps,
+                    "down", G_TYPE_DOUBLE, down_mps, NULL);
+}
+
+gboolean gst_turbine_nav_attitude_event_parse_velocity(GstEvent* event, gdouble* forward_mps,
+                                                       gdouble* right_mps, gdouble* down_mps) {
+  gdouble v[3] = {NAN, NAN, NAN};
+  gboolean ok = FALSE;
+  if (gst_turbine_nav_attitude_event_parse(event, NULL, NULL, NULL)) {
+    const GstStructure* s = gst_event_get_structure(event);
+    ok = gst_structure_get_double(s, "forward", &v[0]) &&
+         gst_structure_get_double(s, "right", &v[1]) &&
+         gst_structure_get_double(s, "down", &v[2]) && isfinite(v[0]) && isfinite(v[1]) &&
+         isfinite(v[2]);
+    if (!ok) v[0] = v[1] = v[2] = NAN;
+  }
+  if (forward_mps) *forward_mps = v[0];
+  if (right_mps) *right_mps = v[1];
+  if (down_mps) *down_mps = v[2];
+  return ok;
+}

@@ -21,7 +21,11 @@
  * ATTITUDE) gives the vehicle's attitude; `roll` and `pitch` are the camera's
  * mount angles added to it, and `gimbal=true` ignores the vehicle's roll and
  * pitch (a levelling gimbal). The yaw rate lets the hub track follow the
- * camera's own turns; without it they read as motion of the hub.
+ * camera's own turns; without it they read as motion of the hub. The event's
+ * velocity (forward, right, down in m/s; mavlinksink adds it from the
+ * autopilot's LOCAL_POSITION_NED) moves the range and the relative yaw between
+ * readings; without it they follow the flown commands (`commands-flown`), or
+ * on recorded video rates learned from the readings.
  *
  * ## Example launch lines
  * |[
@@ -86,6 +90,7 @@ struct NavState {
   bool settings_changed = true;
   double vehicle_roll_deg = 0.0, vehicle_pitch_deg = 0.0;
   double vehicle_yaw_rate_dps = NAN;
+  double vehicle_forward_mps = NAN, vehicle_right_mps = NAN;  // NaN where the event had none
   gint64 attitude_us = 0;  // monotonic time of the last attitude event; 0 = none yet
 
   ElementSettings active;
@@ -220,10 +225,10 @@ static std::string unsafe_inspection_point(const NavigatorParams& nav) {
 
 /* Takes the user's latest settings (but an inspection point inside the rotor's clearance,
  * refused with a warning: the flight goes on to the point it had); returns the camera roll, pitch
- * and yaw rate (NaN unknown) for this frame. A levelling gimbal holds roll and pitch, but the
- * camera still turns with the vehicle. */
+ * and the vehicle's motion (NaN unknown) for this frame. A levelling gimbal holds roll and pitch,
+ * but the camera still turns and moves with the vehicle. */
 static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_deg,
-                          double& yaw_rate_dps) {
+                          OwnMotion& motion) {
   NavState& st = *self->state;
   bool stale = false;
   std::string refused;
@@ -238,11 +243,15 @@ static void take_settings(GstTurbineNav* self, double& roll_deg, double& pitch_d
   }
   roll_deg = st.active.mount_roll_deg;
   pitch_deg = st.active.mount_pitch_deg;
-  yaw_rate_dps = NAN;
+  motion = OwnMotion{};
   if (st.attitude_us != 0) {
     const double age_s = (g_get_monotonic_time() - st.attitude_us) / 1e6;
     const bool recent = age_s <= st.active.attitude_timeout_s;
-    if (recent) yaw_rate_dps = st.vehicle_yaw_rate_dps;
+    if (recent) {
+      motion.yaw_rate_dps = st.vehicle_yaw_rate_dps;
+      motion.forward_mps = st.vehicle_forward_mps;
+      motion.right_mps = st.vehicle_right_mps;
+    }
     if (!st.active.gimbal && recent) {
       roll_deg += st.vehicle_roll_deg;
       pitch_deg += st.vehicle_pitch_deg;
@@ -399,8 +408,9 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
   NavState& st = *self->state;
   const auto start = std::chrono::steady_clock::now();
 
-  double roll_deg = 0.0, pitch_deg = 0.0, yaw_rate_dps = NAN;
-  take_settings(self, roll_deg, pitch_deg, yaw_rate_dps);
+  double roll_deg = 0.0, pitch_deg = 0.0;
+  OwnMotion motion;
+  take_settings(self, roll_deg, pitch_deg, motion);
   if (!ensure_telemetry(self)) return GST_FLOW_ERROR;
 
   PixelFormat format;
@@ -445,7 +455,7 @@ static GstFlowReturn gst_turbine_nav_transform_frame_ip(GstVideoFilter* filter,
     return chroma;
   };
   const NavFrame& f =
-      st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, yaw_rate_dps, colour);
+      st.navigator.process(grey, time_s, roll_deg, pitch_deg, camera, motion, colour);
 
   if (st.active.overlay && st.frame_writable) {
     Canvas canvas(format, width, height, planes, strides);
@@ -568,14 +578,17 @@ static gboolean gst_turbine_nav_sink_event(GstBaseTransform* trans, GstEvent* ev
 
 static gboolean gst_turbine_nav_src_event(GstBaseTransform* trans, GstEvent* event) {
   GstTurbineNav* self = GST_TURBINE_NAV(trans);
-  gdouble roll = 0.0, pitch = 0.0, yaw_rate = NAN;
+  gdouble roll = 0.0, pitch = 0.0, yaw_rate = NAN, forward = NAN, right = NAN;
   if (gst_turbine_nav_attitude_event_parse(event, &roll, &pitch, &yaw_rate)) {
-    GST_LOG_OBJECT(self, "vehicle attitude roll %.2f pitch %.2f yaw rate %.2f", roll, pitch,
-                   yaw_rate);
+    gst_turbine_nav_attitude_event_parse_velocity(event, &forward, &right, NULL);
+    GST_LOG_OBJECT(self, "vehicle attitude roll %.2f pitch %.2f yaw rate %.2f, velocity %.2f %.2f",
+                   roll, pitch, yaw_rate, forward, right);
     GST_OBJECT_LOCK(self);
     self->state->vehicle_roll_deg = roll;
     self->state->vehicle_pitch_deg = pitch;
     self->state->vehicle_yaw_rate_dps = yaw_rate;
+    self->state->vehicle_forward_mps = forward;
+    self->state->vehicle_right_mps = right;
     self->state->attitude_us = g_get_monotonic_time();
     GST_OBJECT_UNLOCK(self);
     gst_event_unref(event);

@@ -23,6 +23,19 @@ GstEvent* gst_turbine_nav_attitude_event_new(gdouble roll_deg, gdouble pitch_deg
 gboolean gst_turbine_nav_attitude_event_parse(GstEvent* event, gdouble* roll_deg,
                                               gdouble* pitch_deg, gdouble* yaw_rate_dps);
 
+/* Adds the vehicle's velocity to an attitude event made by
+ * gst_turbine_nav_attitude_event_new (fields "forward", "right", "down", m/s,
+ * in the level frame of the vehicle's heading; from the autopilot's
+ * LOCAL_POSITION_NED): with it turbinenav predicts the range and the relative
+ * yaw by the motion measured. Non-finite values are left out. */
+void gst_turbine_nav_attitude_event_set_velocity(GstEvent* event, gdouble forward_mps,
+                                                 gdouble right_mps, gdouble down_mps);
+
+/* TRUE, with the velocity, when `event` is an attitude event that carries one;
+ * FALSE otherwise (the out-values are then NAN). Any out-pointer may be NULL. */
+gboolean gst_turbine_nav_attitude_event_parse_velocity(GstEvent* event, gdouble* forward_mps,
+                                                       gdouble* right_mps, gdouble* down_mps);
+
 G_END_DECLS
 
 #endif /* GST_TURBINE_NAV_ATTITUDE_H */

@@ -231,6 +231,14 @@ void AutopilotSession::receive(const std::uint8_t* data, std::size_t n, double n
         e.roll_deg = rad2deg(a.roll);
         e.pitch_deg = rad2deg(a.pitch);
         if (std::isfinite(a.yawspeed)) e.yaw_rate_dps = rad2deg(a.yawspeed);
+        if (position_known(now_s) && std::isfinite(a.yaw)) {
+          // North-east into the heading's frame: forward along it, right 90 deg clockwise.
+          const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+          const auto& [north, east, down] = velocity_ned_;
+          e.forward_mps = c * north + s * east;
+          e.right_mps = -s * north + c * east;
+          e.down_mps = down;
+        }
         if (std::isfinite(e.roll_deg) && std::isfinite(e.pitch_deg)) events_.push_back(e);
         break;
       }
@@ -239,6 +247,9 @@ void AutopilotSession::receive(const std::uint8_t* data, std::size_t n, double n
         if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
           position_ned_ = {p.x, p.y, p.z};
           position_s_ = now_s;
+          const bool moving = std::isfinite(p.vx) && std::isfinite(p.vy) && std::isfinite(p.vz);
+          velocity_ned_ = moving ? ApproachPath::Point{p.vx, p.vy, p.vz}
+                                 : ApproachPath::Point{NAN, NAN, NAN};  // its velocity unknown
         }
         break;
       }

@@ -166,6 +166,9 @@ FrameEstimate estimate_frame(const Detection& d, const cv::Mat& smoothed, double
     }
   }
   e.range = range_from_tower(e.tower_edges, top_y, pitch_deg, camera, turbine);
+  if (e.range.ok())
+    e.range.sigma_m =
+        std::hypot(e.range.sigma_m, params.tower_range_model_error * e.range.distance_m);
   if (e.range.ok() && d.found) {
     const double chord = widest_solid_chord_px(d);
     const char* wrong = nullptr;

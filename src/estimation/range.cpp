@@ -59,7 +59,22 @@ RangeEstimate range_from_tower(const TowerEdges& edges, double top_y, double pit
       std::hypot(std::max(edges.left.sigma_px(), floor), std::max(edges.right.sigma_px(), floor));
   r.sigma_m = r.distance_m * sigma_w / r.width_at_top_px;
   r.reason = "ok";
+  r.source = RangeEstimate::Source::kTowerWidth;
   return r;
+}
+
+const char* to_string(RangeEstimate::Source source) {
+  switch (source) {
+    case RangeEstimate::Source::kNone:
+      return "none";
+    case RangeEstimate::Source::kTowerWidth:
+      return "tower-width";
+    case RangeEstimate::Source::kSpinner:
+      return "spinner";
+    case RangeEstimate::Source::kBladeChord:
+      return "blade-chord";
+  }
+  return "?";
 }
 
 }  // namespace turbinenav

@@ -48,6 +48,7 @@ RangeEstimate range_from_spinner(const Spinner& spinner, double pitch_deg, doubl
         std::hypot(r.distance_m * sigma_radius / spinner.radius_px, 0.5 * (on_axis - off_axis));
   }
   r.reason = "spinner";
+  r.source = RangeEstimate::Source::kSpinner;
   return r;
 }
 

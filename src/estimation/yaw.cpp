@@ -19,6 +19,11 @@ const char* YawEstimate::reason() const {
 }
 
 const char* YawEstimate::source_name() const {
+  return to_string(source);
+}
+
+const char* to_string(YawEstimate::Source source) {
+  using Source = YawEstimate::Source;
   switch (source) {
     case Source::kNone:
       return "none";

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <iterator>
 
 #include <opencv2/imgproc.hpp>
@@ -58,9 +57,11 @@ void Navigator::reset() {
   held_range_.reset();
   held_yaw_.reset();
   last_held_range_m_ = last_held_range_sigma_m_ = last_held_range_time_s_ = NAN;
+  distance_source_ = RangeEstimate::Source::kNone;
+  yaw_source_ = YawEstimate::Source::kNone;
 }
 
-void Navigator::hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change) {
+void Navigator::hold(HeldEstimate& held, const RateFilter& filter, double time_s, double change) {
   if (tracker_.valid())
     held.update(time_s, filter.value(), filter.sigma(), change);
   else
@@ -107,8 +108,12 @@ void Navigator::read_yaw_from_one_edge(const Detection& d, double roll_deg, doub
       const RotorShapeYaw shape =
           yaw_from_rotor_shape(estimate_.blades_deg, d.hub, roll_deg, pitch_deg, work_camera,
                                estimate_.blade_sigma_deg, sign);
+      // Near the axis the shape is blind to the yaw (as where it reads one alone): its magnitude
+      // there is noise, and the side it agrees with is chance.
       if (!shape.ok() || shape.sigma_deg > params_.shape_yaw_max_sigma_deg ||
-          shape.rms_deg > params_.shape_yaw_max_rms_sigmas * estimate_.blade_sigma_deg)
+          shape.rms_deg > params_.shape_yaw_max_rms_sigmas * estimate_.blade_sigma_deg ||
+          std::abs(shape.yaw_deg) < params_.shape_yaw_min_deg ||
+          std::abs(shape.yaw_deg) < params_.shape_side_min_sigmas * shape.sigma_deg)
         continue;
       const YawEstimate reading = read(shape.yaw_deg, shape.sigma_deg);
       if (!reading.ok()) continue;
@@ -150,12 +155,32 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
   const RangeEstimate tower = estimate_.range;
   estimate_.range = chord_scale_.update(time_s, tower, d.axes, d.scale_px, work_camera.fx,
                                         params_.turbine, yaw_.value());
+  if (estimate_.range.source == RangeEstimate::Source::kBladeChord &&
+      proposal_refutes(estimate_.range, d, work_camera))
+    estimate_.range = RangeEstimate{};
   // A tower's range the chords refuse comes from a wrong pair of edges (a blade's edge taken
   // for the tower's), whose axis puts the gap as far wrong: the yaw is read without it, as
   // where the estimator itself refuses a pair.
   if (tower.ok() && !(estimate_.range.distance_m == tower.distance_m))
     estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
                               params_.turbine, params_.estimator);
+}
+
+double Navigator::proposal_log_sigmas(double range_m, const Detection& d,
+                                      const Intrinsics& work_camera) const {
+  if (!(range_m > 0.0) || !(d.expected_tower_width_px > 0.f)) return NAN;
+  const double implied = params_.turbine.tower_top_width_px(work_camera.fx, range_m);
+  return std::abs(std::log(implied / d.expected_tower_width_px)) / params_.proposal_width_log_sigma;
+}
+
+bool Navigator::proposal_refutes(const RangeEstimate& range, const Detection& d,
+                                 const Intrinsics& work_camera) const {
+  return proposal_log_sigmas(range.distance_m, d, work_camera) > params_.proposal_width_gate_sigmas;
+}
+
+bool Navigator::proposal_corroborates(double range_m, const Detection& d,
+                                      const Intrinsics& work_camera) const {
+  return proposal_log_sigmas(range_m, d, work_camera) <= params_.proposal_width_agree_sigmas;
 }
 
 void Navigator::check_tower_range_on_spinner(const RangeEstimate& spinner, const Detection& d,
@@ -180,7 +205,7 @@ void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& s
   // The spinner's outline reads the range to a percent or two where the chords drift by several
   // with the view: it stands in for them too.
   const bool from_chords =
-      estimate_.range.ok() && std::strcmp(estimate_.range.reason, "blade-chord") == 0;
+      estimate_.range.ok() && estimate_.range.source == RangeEstimate::Source::kBladeChord;
   if ((estimate_.range.ok() && !from_chords) || !spinner.ok()) return;
   estimate_.range = spinner;
   // The chords learn from it as from the tower: near the inspection point the tower may show
@@ -198,9 +223,49 @@ void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& s
                             params_.turbine, params_.estimator);
 }
 
+Navigator::OwnRates Navigator::own_rates(double time_s, const OwnMotion& motion,
+                                         const Intrinsics& work_camera) {
+  OwnRates r;
+  const double dt = time_s - last_time_s_;
+  if (!(dt > 0.0)) return r;
+  // The velocity the last command is bringing the UAV to, reached with a first-order lag.
+  const double k = 1.0 - std::exp(-dt / std::max(params_.response_time_s, 1e-3));
+  expected_forward_ += k * (frame_.command.forward - expected_forward_);
+  expected_right_ += k * (frame_.command.right - expected_right_);
+  const double range = held_range_.value();
+  if (motion.velocity_known()) {
+    // Toward the tower is along the bearing of the hub tracked; across it swings the UAV about
+    // the tower, toward the rotor axis when it moves by the yaw's sign (T2).
+    const double bearing =
+        tracker_.valid() ? std::atan((tracker_.position().x() - work_camera.cx) / work_camera.fx)
+                         : 0.0;
+    const double toward =
+        motion.forward_mps * std::cos(bearing) + motion.right_mps * std::sin(bearing);
+    const double across =
+        motion.right_mps * std::cos(bearing) - motion.forward_mps * std::sin(bearing);
+    r.distance = -toward;
+    r.distance_sigma = params_.measured_velocity_sigma_mps;
+    if (range > 0.0) {
+      r.yaw = -rad2deg(across / range);
+      r.yaw_sigma = rad2deg(params_.measured_velocity_sigma_mps / range);
+    }
+  } else if (params_.commands_flown) {
+    r.distance = -expected_forward_;
+    r.distance_sigma =
+        params_.commanded_rate_error * std::abs(r.distance) + params_.commanded_drift_mps;
+    if (range > 0.0) {
+      r.yaw = -rad2deg(expected_right_ / range);
+      r.yaw_sigma = params_.commanded_rate_error * std::abs(r.yaw) +
+                    rad2deg(params_.commanded_drift_mps / range);
+    }
+  }
+  return r;
+}
+
 const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double roll_deg,
-                                   double pitch_deg, const Intrinsics& camera, double yaw_rate_dps,
-                                   const ChromaSource& chroma) {
+                                   double pitch_deg, const Intrinsics& camera,
+                                   const OwnMotion& motion, const ChromaSource& chroma) {
+  const double yaw_rate_dps = motion.yaw_rate_dps;
   const cv::Mat* work = &grey;
   Intrinsics work_camera = camera;
   scale_ = WorkScale{};
@@ -246,19 +311,10 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
         pixel_after_turn(work_camera, roll_deg, pitch_deg, mean_rate * (time_s - last_time_s_), p) -
         p);
   }
-  // The velocity the last command is bringing the UAV to, reached with a first-order lag.
-  double distance_rate = 0.0, relative_yaw_rate = 0.0;  // of the range and the yaw, per second
-  if (params_.commands_flown && time_s > last_time_s_) {
-    const double k =
-        1.0 - std::exp(-(time_s - last_time_s_) / std::max(params_.response_time_s, 1e-3));
-    expected_forward_ += k * (frame_.command.forward - expected_forward_);
-    expected_right_ += k * (frame_.command.right - expected_right_);
-    // Forward closes on the tower the camera looks at; sideways swings the UAV about it, toward
-    // the rotor axis when the guidance moves it by the yaw's sign (T2).
-    distance_rate = -expected_forward_;
-    const double range = held_range_.value();
-    if (range > 0.0) relative_yaw_rate = -rad2deg(expected_right_ / range);
-  }
+  const OwnRates rates = own_rates(time_s, motion, work_camera);
+  const double distance_rate = rates.distance, relative_yaw_rate = rates.yaw;
+  const double distance_rate_sigma = rates.distance_sigma;
+  const double relative_yaw_rate_sigma = rates.yaw_sigma;
   const double dt = time_s > last_time_s_ ? time_s - last_time_s_ : 0.0;
   last_time_s_ = time_s;
   last_yaw_rate_dps_ = yaw_rate_dps;
@@ -310,15 +366,28 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   // Only a detection the track accepted feeds the estimates' filters.
   const bool fresh = tracker_.measured();
   // The spinner's outline, read once: a check on the tower's range, and a stand-in for it.
-  const RangeEstimate spinner =
-      fresh ? range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera, params_.turbine,
-                                 params_.spinner_range)
-            : RangeEstimate{};
+  RangeEstimate spinner = fresh
+                              ? range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
+                                                   params_.turbine, params_.spinner_range)
+                              : RangeEstimate{};
+  if (proposal_refutes(spinner, d, work_camera)) spinner = RangeEstimate{};
+  if (proposal_refutes(estimate_.range, d, work_camera)) {
+    // A wrong pair's axis puts the gap as far wrong: the yaw is read without it.
+    estimate_.range = RangeEstimate{};
+    estimate_.range.reason = "refuted-by-proposal";
+    estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
+                              params_.turbine, params_.estimator);
+  }
   check_tower_range_on_spinner(spinner, d, roll_deg, pitch_deg, work_camera);
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
   range_from_spinner_outline(time_s, spinner, d, roll_deg, pitch_deg, work_camera);
-  distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
-                   distance_rate);
+  if (distance_.update(time_s, fresh ? estimate_.range.distance_m : NAN, estimate_.range.sigma_m,
+                       std::isfinite(distance_rate_sigma) ? distance_rate : NAN,
+                       distance_rate_sigma)) {
+    distance_source_ = estimate_.range.source;
+    if (proposal_corroborates(estimate_.range.distance_m, d, work_camera)) distance_.corroborate();
+  }
+  if (!std::isfinite(distance_.value())) distance_source_ = RangeEstimate::Source::kNone;
   hold(held_range_, distance_, time_s, distance_rate * dt);
   if (held_range_.ok()) {
     last_held_range_m_ = held_range_.value();
@@ -329,8 +398,12 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   if (fresh && !estimate_.yaw.ok())
     read_yaw_from_one_edge(d, roll_deg, pitch_deg, work_camera, work_chroma_source);
   if (fresh && !estimate_.yaw.ok()) read_yaw_from_rotor_shape(d, roll_deg, pitch_deg, work_camera);
-  yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
-              std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg), relative_yaw_rate);
+  if (yaw_.update(time_s, fresh ? estimate_.yaw.yaw_deg : NAN,
+                  std::max(params_.min_yaw_sigma_deg, estimate_.yaw.sigma_deg),
+                  std::isfinite(relative_yaw_rate_sigma) ? relative_yaw_rate : NAN,
+                  relative_yaw_rate_sigma))
+    yaw_source_ = estimate_.yaw.source;
+  if (!std::isfinite(yaw_.value())) yaw_source_ = YawEstimate::Source::kNone;
   // The yaw's rate comes from a range: without one nothing is carried on.
   hold(held_yaw_, yaw_, time_s, held_range_.ok() ? relative_yaw_rate * dt : NAN);
 
@@ -361,6 +434,8 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   f.yaw_sigma_deg = yaw_.sigma();
   f.distance_measured_m = estimate_.range.distance_m;
   f.yaw_measured_deg = estimate_.yaw.yaw_deg;
+  f.distance_source = distance_source_;
+  f.yaw_source = yaw_source_;
   f.blade_count = estimate_.blade_count;
   std::copy(std::begin(estimate_.blades_deg), std::end(estimate_.blades_deg), f.blades_deg);
   f.rotor_phase_deg = estimate_.rotor_phase_deg;
@@ -373,7 +448,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
   in.distance_m = f.distance_m;
   in.distance_sigma_m = f.distance_sigma_m;
   // Recorded video does not move as commanded: there the held range only places the tower.
-  if (params_.commands_flown) {
+  if (params_.commands_flown || motion.velocity_known()) {
     in.held_distance_m = held_range_.value();
     in.held_distance_sigma_m = held_range_.sigma();
     in.held_yaw_deg = held_yaw_.value();

@@ -34,9 +34,13 @@ class JsonWriter {
     out_ += buf;
   }
   void boolean(bool v) { out_ += v ? "true" : "false"; }
-  void string(const char* s) {
+  void string(const char* s) {  // null when none
+    if (!s) {
+      out_ += "null";
+      return;
+    }
     out_ += '"';
-    out_ += s;  // task names only: nothing to escape
+    out_ += s;  // names only: nothing to escape
     out_ += '"';
   }
   // A point is null as a whole when either coordinate is unknown.
@@ -106,6 +110,12 @@ void append_telemetry_json(std::string& out, const NavFrame& f, std::uint64_t fr
   w.number(f.yaw_deg);
   w.key("yaw_sigma_deg");
   w.number(f.yaw_sigma_deg);
+  // What measured each: null while it is unknown.
+  w.key("distance_source");
+  w.string(f.distance_source == RangeEstimate::Source::kNone ? nullptr
+                                                             : to_string(f.distance_source));
+  w.key("yaw_source");
+  w.string(f.yaw_source == YawEstimate::Source::kNone ? nullptr : to_string(f.yaw_source));
   w.key("clearance_m");
   w.number(f.worst_clearance_m);
   w.key("blades_deg");

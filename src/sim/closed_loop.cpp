@@ -62,12 +62,18 @@ SetpointKind exchange_mavlink(SimulatedAutopilot& autopilot, AutopilotSession& s
 
 namespace {
 
-// One exchange, and whether the session gave up a search in it.
+// One exchange: whether the session gave up a search in it, and the motion its latest attitude
+// event gives, as mavlinksink passes it upstream.
 SetpointKind exchange(SimulatedAutopilot& autopilot, AutopilotSession& session, double now_s,
-                      std::vector<std::uint8_t>& bytes, LoopResult& result) {
+                      std::vector<std::uint8_t>& bytes, LoopResult& result, OwnMotion& motion) {
   const SetpointKind kind = exchange_mavlink(autopilot, session, now_s, bytes);
-  for (const SessionEvent& e : session.take_events())
+  for (const SessionEvent& e : session.take_events()) {
     if (e.kind == SessionEvent::Kind::kSearchExhausted) result.search_exhausted = true;
+    if (e.kind != SessionEvent::Kind::kAttitude) continue;
+    motion.yaw_rate_dps = e.yaw_rate_dps;
+    motion.forward_mps = e.forward_mps;
+    motion.right_mps = e.right_mps;
+  }
   return kind;
 }
 
@@ -107,6 +113,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
   const double dt = 1.0 / params.frame_rate_hz;
   const int substeps = 5;
   double arrived_since = -1.0;
+  OwnMotion motion;
 
   for (double t = 0.0; t <= params.max_time_s; t += dt) {
     spec.pose = autopilot.camera_pose();
@@ -120,10 +127,12 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
         return chroma;
       };
     const Vehicle& vehicle = autopilot.vehicle();
+    OwnMotion given = motion;
+    if (!params.measured_velocity) given.forward_mps = given.right_mps = NAN;
     const NavFrame& f = navigator.process(grey, t, spec.pose.roll_deg, spec.pose.pitch_deg,
-                                          spec.intrinsics, vehicle.yaw_rate_dps(), colour);
+                                          spec.intrinsics, given, colour);
     session.set_command(vision_command(f, t));
-    const SetpointKind sent_kind = exchange(autopilot, session, t, bytes, result);
+    const SetpointKind sent_kind = exchange(autopilot, session, t, bytes, result, motion);
 
     ++result.frames;
     result.detections += f.detected ? 1 : 0;
@@ -154,7 +163,7 @@ LoopResult run_closed_loop(const SceneSpec& scene, const TurbineModel& model,
     for (int s = 1; s <= substeps; ++s) {
       const double now = t + dt * s / substeps;
       autopilot.advance_to(now);
-      if (s < substeps) exchange(autopilot, session, now, bytes, result);
+      if (s < substeps) exchange(autopilot, session, now, bytes, result, motion);
     }
   }
   return result;

@@ -117,6 +117,7 @@ RangeEstimate BladeChordScale::read(const std::vector<BladeAxis>& axes, double f
   r.sigma_m = spread;
   r.width_at_top_px = turbine.tower_top_width_px(focal_px, r.distance_m);
   r.reason = "blade-chord";
+  r.source = RangeEstimate::Source::kBladeChord;
   return r;
 }
 

@@ -81,6 +81,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   r.proposals.clear();
   r.proposal_index = -1;
   r.hub_from_proposal = r.hub_moved_to_proposal = false;
+  r.expected_tower_width_px = NAN;
   r.hub = r.hub_guess = cv::Point2f(NAN, NAN);
   r.scale_px = r.search_radius = NAN;
   r.times = {};
@@ -135,6 +136,7 @@ const Detection& Detector::detect(const cv::Mat& grey, double roll_deg, const Se
   }
   if (r.found) take_proposed_hub_where_they_disagree();
   if (r.found) r.failure = DetectFailure::kNone;
+  if (r.found && proposed_) r.expected_tower_width_px = proposer_->tower_width_at(r.hub);
   chroma_ = nullptr;  // the caller's, valid for this call only
   return r;
 }

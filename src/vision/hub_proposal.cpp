@@ -127,18 +127,30 @@ void HubProposer::refine(const cv::Mat& grey, const HubProposalParams& params, H
   p.closer_score = sigmoid(at(maps, 0, bj, bi));
 }
 
-float HubProposer::score_at(cv::Point2f hub) const {
-  if (maps_.empty() || !std::isfinite(hub.x) || !std::isfinite(hub.y)) return 0.f;
+cv::Point HubProposer::surest_cell_at(cv::Point2f hub) const {
+  if (maps_.empty() || !std::isfinite(hub.x) || !std::isfinite(hub.y)) return {-1, -1};
   const int rows = maps_.size[2], cols = maps_.size[3];
   // Frame pixel -> input pixel -> cell, centres at integers throughout.
   const float u = (hub.x + 0.5f) * input_size_.width / frame_.width / kStride - 0.5f;
   const float v = (hub.y + 0.5f) * input_size_.height / frame_.height / kStride - 0.5f;
   const int i = static_cast<int>(std::lround(u)), j = static_cast<int>(std::lround(v));
   float best = -INFINITY;
+  cv::Point cell(-1, -1);
   for (int y = std::max(0, j - 1); y <= std::min(rows - 1, j + 1); ++y)
     for (int x = std::max(0, i - 1); x <= std::min(cols - 1, i + 1); ++x)
-      best = std::max(best, at(maps_, 0, y, x));
-  return std::isfinite(best) ? sigmoid(best) : 0.f;
+      if (at(maps_, 0, y, x) > best) best = at(maps_, 0, y, x), cell = {x, y};
+  return cell;
+}
+
+float HubProposer::score_at(cv::Point2f hub) const {
+  const cv::Point cell = surest_cell_at(hub);
+  return cell.x < 0 ? 0.f : sigmoid(at(maps_, 0, cell.y, cell.x));
+}
+
+float HubProposer::tower_width_at(cv::Point2f hub) const {
+  const cv::Point cell = surest_cell_at(hub);
+  return cell.x < 0 ? NAN
+                    : std::exp(at(maps_, 3, cell.y, cell.x)) * static_cast<float>(frame_.width);
 }
 
 }  // namespace turbinenav

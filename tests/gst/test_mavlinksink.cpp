@@ -73,10 +73,11 @@ class PtyAutopilot {
   }
   void set_reading(bool reading) { reading_ = reading; }
   void set_heartbeats(bool on) { heartbeats_ = on; }
-  void send_attitude(float roll, float pitch, float yawspeed = 0.0f) {
+  void send_attitude(float roll, float pitch, float yawspeed = 0.0f, float yaw = 0.0f) {
     Attitude a;
     a.roll = roll;
     a.pitch = pitch;
+    a.yaw = yaw;
     a.yawspeed = yawspeed;
     std::vector<std::uint8_t> out;
     enc_.encode(a, out);
@@ -84,9 +85,11 @@ class PtyAutopilot {
     if (master_ >= 0) (void)!write(master_, out.data(), out.size());
   }
 
-  void send_position(float north, float east, float down) {
+  void send_position(float north, float east, float down, float v_north = 0.0f, float v_east = 0.0f,
+                     float v_down = 0.0f) {
     LocalPositionNed p;
     p.x = north, p.y = east, p.z = down;
+    p.vx = v_north, p.vy = v_east, p.vz = v_down;
     std::vector<std::uint8_t> out;
     enc_.encode(p, out);
     std::lock_guard<std::mutex> lock(mutex_);
@@ -530,20 +533,25 @@ TEST(MavlinkSink, AttitudeGoesUpstreamAsTheTurbinenavEvent) {
   PtyAutopilot ap(dev);
   SinkPipeline p("device=" + dev);
   std::atomic<int> seen{0};
-  std::atomic<double> roll{0.0}, yaw_rate{0.0};
+  std::atomic<double> roll{0.0}, yaw_rate{0.0}, forward{NAN}, right{NAN};
   GstPad* pad = gst_element_get_static_pad(p.src(), "src");
   struct Seen {
     std::atomic<int>* n;
-    std::atomic<double>*roll, *yaw_rate;
-  } ctx{&seen, &roll, &yaw_rate};
+    std::atomic<double>*roll, *yaw_rate, *forward, *right;
+  } ctx{&seen, &roll, &yaw_rate, &forward, &right};
   gst_pad_add_probe(
       pad, GST_PAD_PROBE_TYPE_EVENT_UPSTREAM,
       [](GstPad*, GstPadProbeInfo* info, gpointer data) {
         auto* c = static_cast<Seen*>(data);
         double r = 0, pi = 0, yr = 0;
-        if (gst_turbine_nav_attitude_event_parse(GST_PAD_PROBE_INFO_EVENT(info), &r, &pi, &yr)) {
+        GstEvent* ev = GST_PAD_PROBE_INFO_EVENT(info);
+        if (gst_turbine_nav_attitude_event_parse(ev, &r, &pi, &yr)) {
           c->roll->store(r);
           c->yaw_rate->store(yr);
+          double f = NAN, right = NAN;
+          gst_turbine_nav_attitude_event_parse_velocity(ev, &f, &right, nullptr);
+          c->forward->store(f);
+          c->right->store(right);
           ++*c->n;
         }
         return GST_PAD_PROBE_OK;
@@ -558,6 +566,17 @@ TEST(MavlinkSink, AttitudeGoesUpstreamAsTheTurbinenavEvent) {
   EXPECT_GE(seen.load(), 5);
   EXPECT_NEAR(roll.load(), rad2deg(0.1), 1e-3);
   EXPECT_NEAR(yaw_rate.load(), rad2deg(-0.2), 1e-3);  // the gyro's, for the hub track
+  EXPECT_TRUE(std::isnan(forward.load()));            // no LOCAL_POSITION_NED yet: no velocity
+  // Heading south at 2 m/s while drifting west at 0.5: forward 2, right 0.5 (west of south).
+  const int before = seen.load();
+  for (int i = 0; i < 10; ++i) {
+    ap.send_position(0.0f, 0.0f, -80.0f, -2.0f, -0.5f, 0.0f);
+    ap.send_attitude(0.1f, -0.05f, -0.2f, static_cast<float>(M_PI));
+    p.stream(0.1);
+  }
+  EXPECT_GE(seen.load(), before + 5);
+  EXPECT_NEAR(forward.load(), 2.0, 1e-3);
+  EXPECT_NEAR(right.load(), 0.5, 1e-3);
 }
 
 TEST(MavlinkSink, DeviceVanishingAndReturningKeepsVideoFlowingAndCommandsResume) {

@@ -7,15 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "gst_frames.hpp"
 #include "turbinenav/gstturbinenavmeta.h"
 #include "turbinenav/gstturbinenavtruthmeta.h"
+#include "turbinenav/scene/csv_table.hpp"
 
 namespace {
 
@@ -193,33 +192,6 @@ TEST(Pipelines, MetaSurvivesTeeQueueVideoconvertAndVideoscaleWithScaledCoordinat
   EXPECT_GE(compared, 12);
 }
 
-namespace {
-
-// truth.csv columns by name, one map per frame.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');)
-      cells.push_back(cell);
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
-      row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
-
 TEST(Pipelines, FileSourceClipIsMeasuredAgainstItsGroundTruth) {
   const std::string dir = ::testing::TempDir();
   const std::string clip = dir + "turbinenav-clip.avi", truth = dir + "turbinenav-clip.csv";
@@ -237,7 +209,7 @@ TEST(Pipelines, FileSourceClipIsMeasuredAgainstItsGroundTruth) {
       "filesrc location=" + clip + " ! decodebin ! videoconvert ! turbinenav ! appsink name=out",
       {"out"});
   const auto& s = decoded["out"];
-  const auto rows = read_csv(truth);
+  const auto rows = turbinenav::read_csv_table(truth);
   ASSERT_EQ(rows.size(), 120u);
   ASSERT_EQ(s.size(), 120u);
   std::vector<double> hub, distance, yaw;
@@ -245,8 +217,10 @@ TEST(Pipelines, FileSourceClipIsMeasuredAgainstItsGroundTruth) {
   for (size_t i = 0; i < s.size(); ++i) {
     ASSERT_TRUE(s[i].has_nav);
     const auto& row = rows[s[i].nav.frame];
-    const double hx = std::stod(row.at("hub_x")), hy = std::stod(row.at("hub_y"));
-    const double d = std::stod(row.at("distance_tower_m")), y = std::stod(row.at("yaw_deg"));
+    const double hx = turbinenav::csv_number(row, "hub_x"),
+                 hy = turbinenav::csv_number(row, "hub_y");
+    const double d = turbinenav::csv_number(row, "distance_tower_m");
+    const double y = turbinenav::csv_number(row, "yaw_deg");
     if (s[i].nav.flags & GST_TURBINE_NAV_FLAG_DETECTED) {
       ++detected;
       hub.push_back(std::hypot(s[i].nav.hub_measured_x - hx, s[i].nav.hub_measured_y - hy));

@@ -70,7 +70,8 @@ TEST(TurbineNavElement, EveryFormatNegotiatesAndReportsWhatTheCoreMeasures) {
       GstBuffer* in = buffer_from_bgr(r.bgr, format, i * kFrame);
       const cv::Mat chroma = chroma_the_core_sees(in, format, r.bgr.cols, r.bgr.rows);
       const NavFrame& f =
-          core.process(grey_the_core_sees(in, format, r.bgr.cols, r.bgr.rows), i * 0.1, 0.0,
+          core.process(grey_the_core_sees(in, format, r.bgr.cols, r.bgr.rows),
+                       static_cast<double>(i * kFrame) / 1e9, 0.0,  // the buffers' running time
                        r.spec.pose.pitch_deg, r.spec.intrinsics, NAN, chroma_source(chroma));
       ASSERT_EQ(gst_harness_push(harness.h, in), GST_FLOW_OK);
       out = gst_harness_pull(harness.h);
@@ -460,10 +461,14 @@ TEST(TurbineNavElement, TelemetryHasOneFlushedLinePerFrameWithNullForUnknown) {
     EXPECT_EQ(lines[0].rfind("{\"frame\": 0, \"pts\": 0, \"detected\": false", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find("\"hub\": null"), std::string::npos);
     EXPECT_NE(lines[0].find("\"distance_m\": null"), std::string::npos);
+    EXPECT_NE(lines[0].find("\"distance_source\": null"), std::string::npos);
+    EXPECT_NE(lines[0].find("\"yaw_source\": null"), std::string::npos);
     EXPECT_NE(lines[0].find("\"task\": \"SEARCH\""), std::string::npos);
     EXPECT_NE(lines[3].find("\"detected\": true"), std::string::npos);
     EXPECT_NE(lines[3].find("\"pts\": 300000000"), std::string::npos);
     EXPECT_NE(lines[3].find("\"cmd\": {\"forward\": "), std::string::npos);
+    // A tower in plain view: its width measured the range.
+    EXPECT_NE(lines[3].find("\"distance_source\": \"tower-width\""), std::string::npos) << lines[3];
   }
 }
 

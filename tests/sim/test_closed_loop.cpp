@@ -121,6 +121,8 @@ TEST(ClosedLoop, RandomStartsReachTheInspectionPointSafely) {
 TEST(ClosedLoop, StartsFacingAwayTurnToTheTurbineAndArrive) {
   // The series' first starts, the camera turned so that the turbine is beside or behind the
   // UAV: only SEARCH's turn in place, as the sink's session sends it, brings it into view.
+  // These fly without the autopilot's velocity, as over a link that does not stream it: the
+  // flown commands stand in for it (the random starts have it).
   // TURBINENAV_CLOSED_LOOP_AWAY sets how many (0 skips the test: the sanitizers' run).
   const int count = env_int("TURBINENAV_CLOSED_LOOP_AWAY", 6, 0, 50);
   if (count == 0) GTEST_SKIP() << "TURBINENAV_CLOSED_LOOP_AWAY=0";
@@ -131,6 +133,7 @@ TEST(ClosedLoop, StartsFacingAwayTurnToTheTurbineAndArrive) {
     runs[i].number = i;
     runs[i].flight = flights[i];
     runs[i].flight.start.heading_offset_deg = headings[i % 3];
+    runs[i].params.measured_velocity = false;
   }
   fly(runs);
   const int arrived = report(runs, "starts facing away");

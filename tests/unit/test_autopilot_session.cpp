@@ -265,6 +265,40 @@ TEST(AutopilotSession, AttitudeTextsAndAcksBecomeEvents) {
   EXPECT_EQ(e[2].result, 4);
 }
 
+// The autopilot's velocity (north-east-down) reaches turbinenav in the heading's frame with the
+// attitude, and only while its LOCAL_POSITION_NED is recent.
+TEST(AutopilotSession, TheAttitudeEventCarriesTheVelocityInTheHeadingsFrame) {
+  AutopilotSession s({});
+  Autopilot ap;
+  std::vector<std::uint8_t> bytes;
+  Attitude a;
+  a.yaw = static_cast<float>(deg2rad(90.0));  // facing east
+  ap.enc.encode(a, bytes);
+  s.receive(bytes.data(), bytes.size(), 0.0);
+  auto e = s.take_events();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_TRUE(std::isnan(e[0].forward_mps));  // no position heard yet
+  bytes.clear();
+  LocalPositionNed p;
+  p.vx = 1.0f;  // north: the UAV's left
+  p.vy = 2.0f;  // east: ahead
+  p.vz = -0.5f;
+  ap.enc.encode(p, bytes);
+  ap.enc.encode(a, bytes);
+  s.receive(bytes.data(), bytes.size(), 0.1);
+  e = s.take_events();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NEAR(e[0].forward_mps, 2.0, 1e-6);
+  EXPECT_NEAR(e[0].right_mps, -1.0, 1e-6);
+  EXPECT_NEAR(e[0].down_mps, -0.5, 1e-6);
+  bytes.clear();
+  ap.enc.encode(a, bytes);
+  s.receive(bytes.data(), bytes.size(), 0.1 + SessionParams{}.position_timeout_s + 0.1);
+  e = s.take_events();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_TRUE(std::isnan(e[0].forward_mps));  // the position went stale: no velocity
+}
+
 TEST(AutopilotSession, SearchIsATurnInPlaceAtItsYawRate) {
   AutopilotSession s({});
   Autopilot ap;

@@ -87,7 +87,10 @@ struct SessionEvent {
   Kind kind;
   double roll_deg = 0.0, pitch_deg = 0.0;  // kAttitude
   double yaw_rate_dps = NAN;               // kAttitude, > 0 turning right; NaN unknown
-  std::uint32_t custom_mode = 0;           // kModeChanged, kAutopilotFound
+  // kAttitude: the vehicle's velocity in its heading's level frame (forward, right, down, m/s),
+  // from its latest LOCAL_POSITION_NED within the position timeout; NaN where none.
+  double forward_mps = NAN, right_mps = NAN, down_mps = NAN;
+  std::uint32_t custom_mode = 0;  // kModeChanged, kAutopilotFound
   bool armed = false, guided = false;
   std::string text;  // kStatusText
   std::uint8_t severity = 0;
@@ -171,6 +174,7 @@ class AutopilotSession {
   // the rotor keeps the UAV, once one began.
   ApproachPath::Point position_ned_{0.0, 0.0, 0.0};
   double position_s_ = -1.0;
+  ApproachPath::Point velocity_ned_{0.0, 0.0, 0.0};  // with the position, m/s
   bool holding_point_ = false;
   ApproachPath::Point hold_ned_{0.0, 0.0, 0.0};
   ApproachPath path_;

@@ -48,6 +48,10 @@ struct EstimatorParams {
   double blade_sigma_groups_deg = 2.0;     // ... and from its Hough segments' mean
   double axis_match_deg = 15.0;            // an axis this close to a group is that blade's
   double rotor_shape_max_sigma_deg = 4.0;  // a blunter yaw from the rotor's shape is not used
+  // What the tower's range model leaves out, a fraction of the range: the taper's true profile,
+  // which row meets the nacelle, the edges' sub-pixel bias on a shaded limb. The fit's scatter
+  // sees none of it. On the Blender views' tune half, 68 % of tower ranges fall within this.
+  double tower_range_model_error = 0.045;
   // Errors the gap's own sigma does not see: the tower axis and the hub a pixel
   // off, and a range some percent off, which scales sin(psi) with it.
   double gap_model_sigma_deg = 1.0;

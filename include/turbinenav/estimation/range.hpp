@@ -28,8 +28,15 @@ struct RangeEstimate {
   // hundredths).
   double taper_excess = NAN;
   const char* reason = "no-edges";  // "ok" when measured
+  // What measured it: the tower's width (eq. 2), the spinner's outline, or the blades'
+  // chords learned from the tower.
+  enum class Source { kNone, kTowerWidth, kSpinner, kBladeChord };
+  Source source = Source::kNone;
   bool ok() const { return std::isfinite(distance_m); }
 };
+
+// "none", "tower-width", "spinner", "blade-chord".
+const char* to_string(RangeEstimate::Source source);
 
 // `pitch_deg`: the camera's pitch, up positive (a gimbal's residual, or the
 // vehicle's attitude for a fixed camera).

@@ -39,6 +39,9 @@ struct YawEstimate {
   bool ok() const { return std::isfinite(yaw_deg); }
 };
 
+// "none", "gap", "rotor-shape", "both", "one-edge".
+const char* to_string(YawEstimate::Source source);
+
 YawEstimate relative_yaw(cv::Point2f hub, double hub_sigma_px, const TowerEdges& edges,
                          double distance_m, double distance_sigma_m, const Intrinsics& camera,
                          const TurbineModel& turbine);

@@ -20,11 +20,42 @@
 #include "turbinenav/tracking/blade_chord_scale.hpp"
 #include "turbinenav/tracking/held_estimate.hpp"
 #include "turbinenav/tracking/hub_tracker.hpp"
-#include "turbinenav/tracking/scalar_filter.hpp"
+#include "turbinenav/tracking/rate_filter.hpp"
 #include "turbinenav/vision/detector.hpp"
 #include "turbinenav/vision/search_window.hpp"
 
 namespace turbinenav {
+
+// Unknown (recorded video), the range's rate is within the fastest approach a multirotor flies
+// near a turbine, and persists: an approach is flown straight. The UAV cannot change its range
+// by metres in a frame: a jump needs 1.5 s of agreement. The range is unknown once less sure
+// than 10 m. Its readings share 3 % of it from frame to frame (the same view's misfit), which
+// averaging does not remove; one reading alone is not given (min_measurements).
+inline RateFilterParams range_filter_params() {
+  RateFilterParams p;
+  p.max_rate = 12.0;
+  p.rate_wander_per_s = 1.0;
+  p.max_rejections = 15;
+  p.max_sigma = 10.0;
+  p.shared_fraction = 0.03;
+  p.min_measurements = 2;
+  return p;
+}
+
+// The yaw's rate is within a pilot's sideways 4 m/s at 60 m, and is believed for a few seconds
+// only: sideways motion is corrected as the view swings, and a yaw rate extrapolated from
+// sparse readings swings the yaw's sign. Its readings share the hub's and the tower axis's
+// offsets from frame to frame, about a pixel each: 2 deg. Unknown past 15 deg.
+inline RateFilterParams yaw_filter_params() {
+  RateFilterParams p;
+  p.max_rate = 4.0;
+  p.rate_wander_per_s = 1.0;
+  p.rate_persistence_s = 3.0;
+  p.max_rejections = 4;
+  p.max_sigma = 15.0;
+  p.shared_sigma = 2.0;
+  return p;
+}
 
 struct NavigatorParams {
   DetectorParams detector;
@@ -34,14 +65,22 @@ struct NavigatorParams {
   // blades within this of the tentative find's. Their angles are read to a degree or two, and a
   // view changes by far less between frames.
   double confirm_blades_within_deg = 10.0;
-  // The UAV cannot change its range by metres in a frame: a jump needs 1.5 s of agreement.
-  ScalarFilterParams distance_filter{1.5, 3.5, 15, 3.0};
-  ScalarFilterParams yaw_filter{3.0, 3.5, 4, 3.0};
+  // The range and the yaw with their rates (rate_filter.hpp; range_filter_params and
+  // yaw_filter_params say why each number).
+  RateFilterParams distance_filter = range_filter_params();
+  RateFilterParams yaw_filter = yaw_filter_params();
+  // Where the commands are flown, the rates they ask for are known to this fraction, and to
+  // the drift a gust leaves in the autopilot's velocity loop (m/s).
+  double commanded_rate_error = 0.25;
+  double commanded_drift_mps = 0.5;
+  // A velocity the autopilot measures (OwnMotion) is known to its EKF's error, and wins over the
+  // commands: it has the wind's drift in it.
+  double measured_velocity_sigma_mps = 0.2;
   double min_yaw_sigma_deg = 0.5;  // floor on a yaw measurement's sigma
   // The filtered range is held on after the filter loses it (a tower showing one edge, or
   // none), carried on by the expected motion, its sigma growing as the filter's would: the
   // one-edge yaw is read on it, and where commands_flown, guidance may align and approach on it.
-  HeldEstimateParams held_range{60.0, distance_filter.process_sigma_per_s, 0.0};
+  HeldEstimateParams held_range{60.0, 1.5, 0.0};
   // The range held when the track was last valid sizes the tower in the search for this long
   // after the track is lost: SEARCH only turns the UAV, it keeps its range. Without it a tower
   // showing one edge is sized by a guess, and a false rotor can fit the guess.
@@ -67,6 +106,17 @@ struct NavigatorParams {
   double shape_yaw_min_deg = 8.0;
   double shape_yaw_max_sigma_deg = 8.0;
   double shape_yaw_max_rms_sigmas = 2.0;  // the angles' residual, in their sigmas
+  // To choose a lone edge's side the shape need only be told from 0 (two sigmas), not read.
+  double shape_side_min_sigmas = 2.0;
+  // The hub proposal's expected tower width is a range too, coarse but made from the whole
+  // view rather than from a pair of edges: on Blender's views its log ratio to the truth has a
+  // spread of 0.2. A range from the tower, the spinner or the chords whose tower width is off
+  // it by more than these many spreads comes from a wrong pair or outline, and is not taken.
+  double proposal_width_log_sigma = 0.2;
+  double proposal_width_gate_sigmas = 3.0;
+  // One reading is not given as a range until a second agrees (RateFilterParams::
+  // min_measurements), or the proposal's width agrees with it within these many spreads.
+  double proposal_width_agree_sigmas = 2.0;
   // Whether the commands move the camera (the autopilot flies them): the distance and yaw
   // filters then expect the motion they ask for, the UAV reaching a commanded velocity with
   // this time constant, instead of lagging behind it by many seconds. Off for recorded video.
@@ -95,6 +145,15 @@ struct WorkScale {
   cv::Point2d to_frame(cv::Point2f p) const { return to_frame(p.x, p.y); }
 };
 
+// The vehicle's own motion as its autopilot measures it, at the frame's time. NaN: unknown.
+struct OwnMotion {
+  double yaw_rate_dps = NAN;  // > 0 turning right
+  // Velocity in the level frame of the vehicle's heading, m/s: the range and the relative yaw
+  // move by it between readings.
+  double forward_mps = NAN, right_mps = NAN;
+  bool velocity_known() const { return std::isfinite(forward_mps) && std::isfinite(right_mps); }
+};
+
 // What is known after one frame. NaN for anything unknown.
 struct NavFrame {
   bool detected = false;  // recognition found a hub in this frame
@@ -115,6 +174,9 @@ struct NavFrame {
   double yaw_deg = NAN, yaw_sigma_deg = NAN;        // filtered
   double distance_measured_m = NAN;                 // this frame alone
   double yaw_measured_deg = NAN;
+  // What measured the latest reading each filtered value took (kNone while it is unknown).
+  RangeEstimate::Source distance_source = RangeEstimate::Source::kNone;
+  YawEstimate::Source yaw_source = YawEstimate::Source::kNone;
 
   double blades_deg[3] = {NAN, NAN, NAN};
   int blade_count = 0;
@@ -151,8 +213,15 @@ class Navigator {
   // the frame's colour when asked (paint_contrast.hpp), covering the frame at `grey`'s size or
   // any other (chroma planes are often half the luma's); it is called during this call only.
   const NavFrame& process(const cv::Mat& grey, double time_s, double roll_deg, double pitch_deg,
-                          const Intrinsics& camera, double yaw_rate_dps = NAN,
+                          const Intrinsics& camera, const OwnMotion& motion,
                           const ChromaSource& chroma = {});
+  const NavFrame& process(const cv::Mat& grey, double time_s, double roll_deg, double pitch_deg,
+                          const Intrinsics& camera, double yaw_rate_dps = NAN,
+                          const ChromaSource& chroma = {}) {
+    OwnMotion motion;
+    motion.yaw_rate_dps = yaw_rate_dps;
+    return process(grey, time_s, roll_deg, pitch_deg, camera, motion, chroma);
+  }
 
   const NavFrame& last() const { return frame_; }
   // The last detection, in work-image coordinates (see work_scale).
@@ -166,12 +235,29 @@ class Navigator {
   const BladeChordScale& chord_scale() const { return chord_scale_; }
 
  private:
+  // How fast the range and the relative yaw change by the UAV's own motion (per second), and
+  // how well that is known: NaN sigmas where it is not (the filters then learn the rates). The
+  // measured velocity wins; flown commands stand in for it.
+  struct OwnRates {
+    double distance = 0.0, distance_sigma = NAN, yaw = 0.0, yaw_sigma = NAN;
+  };
+  OwnRates own_rates(double time_s, const OwnMotion& motion, const Intrinsics& work_camera);
   // Carries `filter`'s value on in `held` while the track holds (HeldEstimate).
-  void hold(HeldEstimate& held, const ScalarFilter& filter, double time_s, double change);
+  void hold(HeldEstimate& held, const RateFilter& filter, double time_s, double change);
   void read_yaw_from_one_edge(const Detection& d, double roll_deg, double pitch_deg,
                               const Intrinsics& work_camera, const ChromaSource& chroma);
   void read_yaw_from_rotor_shape(const Detection& d, double roll_deg, double pitch_deg,
                                  const Intrinsics& work_camera);
+  // Whether the hub proposal's expected tower width (Detection::expected_tower_width_px), a
+  // coarse range made without any edge, contradicts `range`.
+  bool proposal_refutes(const RangeEstimate& range, const Detection& d,
+                        const Intrinsics& work_camera) const;
+  // ... or agrees with a range (then one reading is enough to give it).
+  bool proposal_corroborates(double range_m, const Detection& d,
+                             const Intrinsics& work_camera) const;
+  // How far a range's tower width is from the proposal's, in its log spreads (NaN: no proposal).
+  double proposal_log_sigmas(double range_m, const Detection& d,
+                             const Intrinsics& work_camera) const;
   // The tower's range, where the spinner's outline reads one (`spinner`) far from it, is a wrong
   // pair's: the outline's replaces it before the chords learn from it.
   void check_tower_range_on_spinner(const RangeEstimate& spinner, const Detection& d,
@@ -185,7 +271,9 @@ class Navigator {
   NavigatorParams params_;
   Detector detector_;
   HubTracker tracker_;
-  ScalarFilter distance_, yaw_;
+  RateFilter distance_, yaw_;
+  RangeEstimate::Source distance_source_ = RangeEstimate::Source::kNone;
+  YawEstimate::Source yaw_source_ = YawEstimate::Source::kNone;
   BladeChordScale chord_scale_;
   Guidance guidance_;
   FrameEstimate estimate_;

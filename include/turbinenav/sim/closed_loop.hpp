@@ -32,6 +32,10 @@ struct LoopParams {
   double max_time_s = 240.0;
   double arrive_hold_s = 2.0;  // ARRIVED held this long ends the run
   bool colour = true;          // the navigator sees the frames' colour as well as their grey
+  // The navigator is given the vehicle's velocity from the session's attitude events (the
+  // autopilot's LOCAL_POSITION_NED), as mavlinksink gives it to turbinenav; without it, only
+  // the yaw rate, and the flown commands stand in for the velocity.
+  bool measured_velocity = true;
   // Its turbine model is replaced by run_closed_loop's `model`, and commands_flown set: the
   // simulated vehicle flies every command.
   NavigatorParams navigator;

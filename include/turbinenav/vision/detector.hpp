@@ -198,6 +198,9 @@ struct Detection {
   int proposal_index = -1;             // the one the rotor was found about, if any
   bool hub_from_proposal = false;      // the hub is that proposal's peak, no rotor fitted
   bool hub_moved_to_proposal = false;  // a rotor was fitted, its hub put at the proposal's
+  // The tower top's width the hub proposal expects below the hub found (NaN where it was not
+  // asked): a coarse range, independent of every edge measured.
+  float expected_tower_width_px = NAN;
   cv::Point2f hub{NAN, NAN};
   cv::Rect window;      // the part of the frame searched ...
   cv::Size window_of;   // ... and the frame's size

@@ -50,11 +50,15 @@ class HubProposer {
   // The last frame's map at `hub` (frame pixels): the network's belief that a rotor centre is
   // within a cell of it, 0-1; 0 outside the frame or before any proposal.
   float score_at(cv::Point2f hub) const;
+  // The tower top's width the last frame's map expects below a rotor centre at `hub`, read at
+  // the surest cell next to it (frame pixels); NaN where score_at is 0 for want of a map.
+  float tower_width_at(cv::Point2f hub) const;
 
   // The network's input size for a frame of `frame` pixels.
   static cv::Size input_size(cv::Size frame, int area);
 
  private:
+  cv::Point surest_cell_at(cv::Point2f hub) const;  // (-1, -1) outside or without a map
   // The network's maps of input_ (CV_32F, sides multiples of 16), valid until the next run.
   cv::Mat run();
   void refine(const cv::Mat& grey, const HubProposalParams& params, HubProposal& p);
