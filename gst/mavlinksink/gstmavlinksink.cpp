@@ -33,8 +33,9 @@
  *
  * From the autopilot it reads HEARTBEAT (an element message "mavlinksink-link"
  * on connect, loss and mode change), ATTITUDE (sent upstream to turbinenav as
- * the "turbinenav-attitude" event), COMMAND_ACK and STATUSTEXT (element
- * messages "mavlinksink-ack" and "mavlinksink-text").
+ * the "turbinenav-attitude" event, with the velocity of the latest
+ * LOCAL_POSITION_NED in the heading's frame), COMMAND_ACK and STATUSTEXT
+ * (element messages "mavlinksink-ack" and "mavlinksink-text").
  *
  * ## Example launch lines
  * |[
