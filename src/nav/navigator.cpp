@@ -159,11 +159,25 @@ void Navigator::range_from_blade_chord(double time_s, const Detection& d, double
       proposal_refutes(estimate_.range, d, work_camera))
     estimate_.range = RangeEstimate{};
   // A tower's range the chords refuse comes from a wrong pair of edges (a blade's edge taken
-  // for the tower's), whose axis puts the gap as far wrong: the yaw is read without it, as
-  // where the estimator itself refuses a pair.
+  // for the tower's), as where the estimator itself refuses a pair.
   if (tower.ok() && !(estimate_.range.distance_m == tower.distance_m))
-    estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
-                              params_.turbine, params_.estimator);
+    read_yaw_without_the_gap(d, roll_deg, pitch_deg, work_camera);
+}
+
+void Navigator::read_yaw_without_the_gap(const Detection& d, double roll_deg, double pitch_deg,
+                                         const Intrinsics& work_camera) {
+  estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
+                            params_.turbine, params_.estimator);
+}
+
+void Navigator::drop_ranges_the_proposal_refutes(RangeEstimate& spinner, const Detection& d,
+                                                 double roll_deg, double pitch_deg,
+                                                 const Intrinsics& work_camera) {
+  if (proposal_refutes(spinner, d, work_camera)) spinner = RangeEstimate{};
+  if (!proposal_refutes(estimate_.range, d, work_camera)) return;
+  estimate_.range = RangeEstimate{};
+  estimate_.range.reason = "refuted-by-proposal";
+  read_yaw_without_the_gap(d, roll_deg, pitch_deg, work_camera);
 }
 
 double Navigator::proposal_log_sigmas(double range_m, const Detection& d,
@@ -191,12 +205,10 @@ void Navigator::check_tower_range_on_spinner(const RangeEstimate& spinner, const
           params_.spinner_range.tower_agree_sigmas *
               std::hypot(estimate_.range.sigma_m, spinner.sigma_m))
     return;
-  // Flight 43 at 32 m: a blade's edge and the tower's limb read 23 m for 2 s, the distance
-  // filter restarted on them, and the chords learned from them. The pair's axis puts the gap
-  // as far wrong: the yaw is read without it.
+  // A blade's edge beside the tower's limb reads as a narrower or wider tower for seconds;
+  // taken, the filter would restart on it and the chords learn from it.
   estimate_.range = spinner;
-  estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
-                            params_.turbine, params_.estimator);
+  read_yaw_without_the_gap(d, roll_deg, pitch_deg, work_camera);
 }
 
 void Navigator::range_from_spinner_outline(double time_s, const RangeEstimate& spinner,
@@ -370,14 +382,7 @@ const NavFrame& Navigator::process(const cv::Mat& grey, double time_s, double ro
                               ? range_from_spinner(d.spinner, pitch_deg, yaw_.value(), work_camera,
                                                    params_.turbine, params_.spinner_range)
                               : RangeEstimate{};
-  if (proposal_refutes(spinner, d, work_camera)) spinner = RangeEstimate{};
-  if (proposal_refutes(estimate_.range, d, work_camera)) {
-    // A wrong pair's axis puts the gap as far wrong: the yaw is read without it.
-    estimate_.range = RangeEstimate{};
-    estimate_.range.reason = "refuted-by-proposal";
-    estimate_.yaw = frame_yaw(d, estimate_, RangeEstimate{}, roll_deg, pitch_deg, work_camera,
-                              params_.turbine, params_.estimator);
-  }
+  drop_ranges_the_proposal_refutes(spinner, d, roll_deg, pitch_deg, work_camera);
   check_tower_range_on_spinner(spinner, d, roll_deg, pitch_deg, work_camera);
   range_from_blade_chord(time_s, d, roll_deg, pitch_deg, work_camera);
   range_from_spinner_outline(time_s, spinner, d, roll_deg, pitch_deg, work_camera);

@@ -83,7 +83,7 @@ bool RateFilter::update(double time_s, double z, double sigma, double known_rate
   const double spread = covariance_(0, 0) + sigma * sigma;
   // The level carries the error its readings shared, which a reading of another view or cue
   // does not: the gate allows for it, or the filter would reject the readings that mend it.
-  const double gated = total_sigma() * total_sigma() + sigma * sigma;
+  const double gated = total_variance() + sigma * sigma;
   if (innovation * innovation > params_.gate_sigma * params_.gate_sigma * gated)
     return reject(time_s, z, sigma);
   const Eigen::Vector2d gain = covariance_.col(0) / spread;

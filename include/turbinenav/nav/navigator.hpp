@@ -252,6 +252,14 @@ class Navigator {
   // coarse range made without any edge, contradicts `range`.
   bool proposal_refutes(const RangeEstimate& range, const Detection& d,
                         const Intrinsics& work_camera) const;
+  // The spinner's range and the tower's, where the proposal refutes them, are dropped.
+  void drop_ranges_the_proposal_refutes(RangeEstimate& spinner, const Detection& d, double roll_deg,
+                                        double pitch_deg, const Intrinsics& work_camera);
+  // A pair of edges whose range is refused is a wrong pair's (a blade's edge, a shading line):
+  // its axis puts eq. 4's gap as far wrong as its width puts the range, so this frame's yaw is
+  // read again without the gap.
+  void read_yaw_without_the_gap(const Detection& d, double roll_deg, double pitch_deg,
+                                const Intrinsics& work_camera);
   // ... or agrees with a range (then one reading is enough to give it).
   bool proposal_corroborates(double range_m, const Detection& d,
                              const Intrinsics& work_camera) const;

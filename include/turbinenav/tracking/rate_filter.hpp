@@ -82,10 +82,11 @@ class RateFilter {
   double shared_sigma_at(double value) const {
     return params_.shared_fraction * std::abs(value) + params_.shared_sigma;
   }
-  double total_sigma() const {
+  double total_variance() const {
     const double shared = shared_sigma_at(state_.x());
-    return std::sqrt(covariance_(0, 0) + shared * shared);
+    return covariance_(0, 0) + shared * shared;
   }
+  double total_sigma() const { return std::sqrt(total_variance()); }
   void restart(double time_s, double z, double sigma);
   void predict(double dt);
   void measure_rate(double rate, double sigma);
